@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.18)
+project(seiche VERSION 0.1.0 LANGUAGES CXX)
+
+# seiche: SPH water coupled to a deal.II plate through node-to-line contact.
+# One library per folder; deal.II is found and included only by solid_dealii.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SEICHE_WITH_DEALII "Build the deal.II plate solver (solid_dealii) and the seiche application" ON)
+option(SEICHE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SEICHE_BUILD_BENCHMARKS "Build the speed benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+
+# Git revision for /meta.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE SEICHE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+  ERROR_QUIET)
+if(NOT SEICHE_GIT_REVISION)
+  set(SEICHE_GIT_REVISION "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(fluid_sph)
+add_subdirectory(coupler)
+if(SEICHE_WITH_DEALII)
+  add_subdirectory(solid_dealii)
+  add_subdirectory(app)
+endif()
+
+if(SEICHE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+if(SEICHE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,52 @@
+// The one interface the application's time loop drives. A dry plate, a
+// sloshing fluid and a coupled system each implement it, so the loop (time
+// stepping, output, progress) is written once, in app/.
+#pragma once
+
+#include <iosfwd>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "seiche/core/types.h"
+
+namespace seiche {
+
+/// Receives one row of the time series. The same names, in the same order,
+/// must be put on every row; units are taken from the first row.
+class TimeSeriesSink {
+ public:
+  virtual ~TimeSeriesSink() = default;
+  virtual void put(const std::string& name, const std::string& units, double value) = 0;
+};
+
+/// Receives derived results for /meta (a measured period, a particle count).
+class MetaSink {
+ public:
+  virtual ~MetaSink() = default;
+  virtual void put(const std::string& key, double value, const std::string& units) = 0;
+  virtual void put_text(const std::string& key, const std::string& value) = 0;
+};
+
+class Model {
+ public:
+  virtual ~Model() = default;
+  /// Largest time step this model allows at its current state (s); +inf if none.
+  virtual double stable_dt() const = 0;
+  /// Advance from t to t + dt. Throws RunError (what, where, when) on failure.
+  virtual void step(double t, double dt) = 0;
+  /// One row of time series at the current state (time is written by the caller).
+  virtual void record(TimeSeriesSink& out) const = 0;
+  /// Field snapshots of the current state (plate mesh, particles, ...).
+  virtual std::vector<Snapshot> snapshots() const = 0;
+  /// Derived numbers for `seiche check` (element, node, particle counts, dt limits).
+  virtual void describe(std::ostream& os) const = 0;
+  /// Called once after the last step (or after a failure) with the recorded
+  /// time series available through the sink's owner; puts derived results.
+  virtual void finish(MetaSink& meta, const std::vector<double>& time,
+                      const std::vector<std::pair<std::string, std::vector<double>>>& series) const {
+    (void)meta; (void)time; (void)series;
+  }
+};
+
+}  // namespace seiche

@@ -1,0 +1,73 @@
+// One HDF5 file per run (DIR/run.h5) plus XDMF sidecars for field snapshots.
+//
+// Layout (docs/output.md):
+//   /meta                 attributes: scene (resolved YAML), seiche_version,
+//                         git_revision, hdf5_version, dealii_version, start_time,
+//                         wall_time_s, status; datasets for derived results, each
+//                         with a `units` attribute
+//   /timeseries/time      s, one row per recorded step
+//   /timeseries/<name>    one 1-D dataset per quantity, `units` attribute
+//   /fields/<snapshot>/<k>/{points, quads, <field>...}  `time` attribute
+//   DIR/<snapshot>.xdmf   temporal collection that ParaView opens
+//
+// Rows are kept in memory and appended to chunked, extendible datasets at
+// every flush (each `flush_interval_s` of wall time and at the end), followed
+// by H5Fflush, so a run that is killed leaves a readable file with everything
+// up to the last flush.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "seiche/core/model.h"
+#include "seiche/core/types.h"
+
+namespace seiche {
+
+class RunWriter final : public TimeSeriesSink, public MetaSink {
+ public:
+  /// Creates DIR (if needed) and DIR/run.h5 (overwriting), writes /meta basics.
+  RunWriter(const std::string& dir, const std::string& resolved_scene, double flush_interval_s = 5.0);
+  ~RunWriter() override;
+  RunWriter(const RunWriter&) = delete;
+  RunWriter& operator=(const RunWriter&) = delete;
+
+  /// One row: begin_row(t), put(...) for every series, end_row().
+  void begin_row(double time);
+  void put(const std::string& name, const std::string& units, double value) override;
+  void end_row();
+
+  // MetaSink: derived results and texts under /meta.
+  void put(const std::string& key, double value, const std::string& units) override;
+  void put_text(const std::string& key, const std::string& value) override;
+
+  /// Write field snapshots at `time` and rewrite the XDMF sidecars.
+  void snapshot(const std::vector<Snapshot>& snapshots, double time);
+
+  /// Append buffered rows to the file and H5Fflush. Called automatically by
+  /// end_row() every flush_interval_s of wall time.
+  void flush();
+
+  /// Recorded series so far (for Model::finish and end-of-run analysis).
+  const std::vector<double>& times() const;
+  std::vector<std::pair<std::string, std::vector<double>>> series() const;
+  /// Value of a recorded series by name; empty if absent.
+  std::vector<double> series(const std::string& name) const;
+
+  const std::string& directory() const;
+  std::string file_path() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// HDF5 library version "1.10.8".
+std::string hdf5_version();
+/// git revision the binary was built from.
+std::string git_revision();
+
+}  // namespace seiche

@@ -1,0 +1,527 @@
+// Strict YAML scene access: see config.h. The document is kept as a yaml-cpp
+// tree; a ConfigNode is (document, YAML path). Every query records the key
+// under its parent path, so unknown keys can be found after all sections have
+// been read, and every value used (given or defaulted) is mirrored into the
+// resolved tree.
+#include "seiche/core/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "seiche/core/errors.h"
+
+namespace seiche {
+
+namespace {
+
+// One step of a YAML path: a map key or a sequence index.
+struct PathToken {
+  std::string key;
+  int index = -1;  // >= 0 for a sequence index
+};
+
+std::vector<PathToken> split_path(const std::string& path) {
+  std::vector<PathToken> tokens;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '.') {
+      ++i;
+      continue;
+    }
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos) throw InputError("malformed key path '" + path + "': missing ']'");
+      const std::string number = path.substr(i + 1, close - i - 1);
+      if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError("malformed key path '" + path + "': index '" + number + "' is not a non-negative integer");
+      PathToken t;
+      t.index = std::stoi(number);
+      tokens.push_back(t);
+      i = close + 1;
+      continue;
+    }
+    std::size_t end = path.find_first_of(".[", i);
+    if (end == std::string::npos) end = path.size();
+    PathToken t;
+    t.key = path.substr(i, end - i);
+    tokens.push_back(t);
+    i = end;
+  }
+  return tokens;
+}
+
+std::string join(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string flow_text(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "null";
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out.SetSeqFormat(YAML::Flow);
+  out.SetMapFormat(YAML::Flow);
+  out << node;
+  return out.c_str();
+}
+
+// Navigate without creating anything (const access only). yaml-cpp's
+// Node::operator= assigns content, so rebinding uses reset().
+YAML::Node lookup(const YAML::Node& root, const std::vector<PathToken>& tokens) {
+  YAML::Node holder;
+  holder.reset(root);
+  for (const auto& t : tokens) {
+    const YAML::Node& cref = holder;
+    YAML::Node next;
+    if (t.index >= 0) {
+      if (!cref.IsSequence() || t.index >= static_cast<int>(cref.size())) return YAML::Node(YAML::NodeType::Undefined);
+      next.reset(cref[t.index]);
+    } else {
+      if (!cref.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+      const YAML::Node v = cref[t.key];
+      if (!v.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+      next.reset(v);
+    }
+    holder.reset(next);
+  }
+  return holder;
+}
+
+std::string join_list(const std::vector<std::string>& items) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
+  return s;
+}
+
+bool parse_double(const std::string& text, double& value) {
+  std::string t = text;
+  if (t == ".inf" || t == "inf" || t == "+.inf") { value = INFINITY; return true; }
+  if (t == "-.inf" || t == "-inf") { value = -INFINITY; return true; }
+  if (t.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(t.c_str(), &end);
+  return end && *end == '\0';
+}
+
+bool parse_int(const std::string& text, long& value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  value = std::strtol(text.c_str(), &end, 10);
+  return end && *end == '\0';
+}
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+
+bool Range::contains(double v) const {
+  if (std::isnan(v)) return false;
+  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  const auto f = [](double v) {
+    if (std::isinf(v)) return std::string(v > 0 ? "inf" : "-inf");
+    return format_number(v);
+  };
+  return std::string("numbers in ") + (lo_open ? "(" : "[") + f(lo) + ", " + f(hi) + (hi_open ? ")" : "]");
+}
+
+// ---------------------------------------------------------------------------
+
+struct ConfigNode::Impl {
+  std::string source;
+  YAML::Node root;
+  std::set<std::string> overridden;                      // paths set by --set
+  std::map<std::string, std::set<std::string>> asked;    // parent path -> keys asked for
+  std::set<std::string> sections;                        // paths read as sections (recursed)
+  std::vector<std::pair<std::string, YAML::Node>> defaults;  // path -> default used
+
+  YAML::Node at(const std::string& path) const { return lookup(root, split_path(path)); }
+
+  std::string where(const std::string& path) const {
+    for (const auto& o : overridden)
+      if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0) return "--set";
+    // Walk up until a node with a mark is found.
+    std::string p = path;
+    while (true) {
+      const YAML::Node n = at(p);
+      if (n.IsDefined() && !n.Mark().is_null())
+        return source + ":" + std::to_string(n.Mark().line + 1);
+      if (p.empty()) return source;
+      const std::size_t cut = p.find_last_of(".[");
+      p = (cut == std::string::npos) ? std::string() : p.substr(0, cut);
+    }
+  }
+};
+
+ConfigNode::ConfigNode(std::shared_ptr<Impl> doc, std::string path) : doc_(std::move(doc)), path_(std::move(path)) {}
+ConfigNode::ConfigNode(const ConfigNode&) = default;
+ConfigNode& ConfigNode::operator=(const ConfigNode&) = default;
+ConfigNode::~ConfigNode() = default;
+
+namespace {
+
+void apply_override(YAML::Node& root, const std::string& assignment, std::set<std::string>& overridden) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + assignment + ": expected key.path=value");
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception&) {
+    value = YAML::Node(text);
+  }
+  const std::vector<PathToken> tokens = split_path(path);
+  if (tokens.empty()) throw InputError("--set " + assignment + ": empty key path");
+  YAML::Node current;
+  current.reset(root);
+  std::string walked;
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const PathToken& t = tokens[i];
+    const bool last = (i + 1 == tokens.size());
+    if (t.index >= 0) {
+      walked += "[" + std::to_string(t.index) + "]";
+      if (!current.IsSequence() || t.index >= static_cast<int>(current.size()))
+        throw InputError("--set " + assignment + ": " + walked + " is not an element of a list in the scene");
+      if (last) {
+        current[t.index] = value;
+      } else {
+        YAML::Node next = current[t.index];
+        current.reset(next);
+      }
+    } else {
+      walked = join(walked, t.key);
+      if (current.IsDefined() && !current.IsNull() && !current.IsMap())
+        throw InputError("--set " + assignment + ": cannot set a key inside " +
+                         (walked.size() > t.key.size() ? walked.substr(0, walked.size() - t.key.size() - 1) : "the root") +
+                         ", which is not a section");
+      if (last) {
+        current[t.key] = value;
+      } else {
+        YAML::Node next = current[t.key];
+        if (!next.IsDefined() || next.IsNull()) {
+          current[t.key] = YAML::Node(YAML::NodeType::Map);
+          next = current[t.key];
+        }
+        current.reset(next);
+      }
+    }
+  }
+  overridden.insert(path);
+}
+
+}  // namespace
+
+ConfigNode ConfigNode::load_string(const std::string& text, const std::vector<std::string>& overrides,
+                                   const std::string& source) {
+  auto impl = std::make_shared<Impl>();
+  impl->source = source;
+  try {
+    impl->root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!impl->root.IsMap()) throw InputError(source + ": the scene must be a YAML mapping (key: value) at the top level");
+  for (const auto& o : overrides) apply_override(impl->root, o, impl->overridden);
+  return ConfigNode(impl, "");
+}
+
+ConfigNode ConfigNode::load_file(const std::string& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open the scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_string(ss.str(), overrides, file);
+}
+
+const std::string& ConfigNode::path() const { return path_; }
+const std::string& ConfigNode::source() const { return doc_->source; }
+std::string ConfigNode::where() const { return doc_->where(path_); }
+
+bool ConfigNode::has(const std::string& key) const {
+  doc_->asked[path_].insert(key);
+  const YAML::Node n = doc_->at(join(path_, key));
+  return n.IsDefined() && !n.IsNull();
+}
+
+bool ConfigNode::is_sequence() const { return doc_->at(path_).IsSequence(); }
+bool ConfigNode::is_map() const { return doc_->at(path_).IsMap(); }
+
+void ConfigNode::fail(const std::string& key, const std::string& message) const {
+  const std::string full = join(path_, key);
+  const YAML::Node n = doc_->at(full);
+  const std::string value = n.IsDefined() ? "value " + flow_text(n) + ": " : "";
+  throw InputError(doc_->where(full) + ": " + full + ": " + value + message);
+}
+
+void ConfigNode::fail(const std::string& message) const {
+  throw InputError(doc_->where(path_) + ": " + (path_.empty() ? std::string("<root>") : path_) + ": " + message);
+}
+
+void ConfigNode::accept(const std::string& key) const { doc_->asked[path_].insert(key); }
+
+ConfigNode ConfigNode::child(const std::string& key) const {
+  auto c = optional_child(key);
+  if (!c) fail("missing required section '" + key + "'");
+  return *c;
+}
+
+std::optional<ConfigNode> ConfigNode::optional_child(const std::string& key) const {
+  doc_->asked[path_].insert(key);
+  const std::string full = join(path_, key);
+  const YAML::Node n = doc_->at(full);
+  if (!n.IsDefined() || n.IsNull()) return std::nullopt;
+  if (!n.IsMap() && !n.IsSequence()) fail(key, "expected a section (a mapping or a list)");
+  doc_->sections.insert(full);
+  return ConfigNode(doc_, full);
+}
+
+std::vector<ConfigNode> ConfigNode::elements() const {
+  const YAML::Node n = doc_->at(path_);
+  if (!n.IsSequence()) fail("expected a list");
+  std::vector<ConfigNode> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = path_ + "[" + std::to_string(i) + "]";
+    doc_->sections.insert(p);
+    out.push_back(ConfigNode(doc_, p));
+  }
+  return out;
+}
+
+// --- required values --------------------------------------------------------
+
+double ConfigNode::number(const std::string& key, Range r) const {
+  doc_->asked[path_].insert(key);
+  const YAML::Node n = doc_->at(join(path_, key));
+  if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (" + r.describe() + ")");
+  double v = 0.0;
+  if (!n.IsScalar() || !parse_double(n.Scalar(), v)) fail(key, "expected a number");
+  if (!std::isfinite(v) && !(std::isinf(v) && r.contains(v))) fail(key, "expected a finite number");
+  if (!r.contains(v)) fail(key, "out of range; allowed: " + r.describe());
+  return v;
+}
+
+int ConfigNode::integer(const std::string& key, int lo, int hi) const {
+  doc_->asked[path_].insert(key);
+  const YAML::Node n = doc_->at(join(path_, key));
+  const std::string allowed = "integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (" + allowed + ")");
+  long v = 0;
+  if (!n.IsScalar() || !parse_int(n.Scalar(), v)) fail(key, "expected an integer; allowed: " + allowed);
+  if (v < lo || v > hi) fail(key, "out of range; allowed: " + allowed);
+  return static_cast<int>(v);
+}
+
+bool ConfigNode::boolean(const std::string& key) const {
+  doc_->asked[path_].insert(key);
+  const YAML::Node n = doc_->at(join(path_, key));
+  if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (true or false)");
+  const std::string s = n.IsScalar() ? n.Scalar() : "";
+  if (s == "true" || s == "True" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "False" || s == "no" || s == "off") return false;
+  fail(key, "expected true or false");
+}
+
+std::string ConfigNode::text(const std::string& key) const {
+  doc_->asked[path_].insert(key);
+  const YAML::Node n = doc_->at(join(path_, key));
+  if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (a text)");
+  if (!n.IsScalar()) fail(key, "expected a text");
+  return n.Scalar();
+}
+
+std::string ConfigNode::choice(const std::string& key, const std::vector<std::string>& allowed) const {
+  doc_->asked[path_].insert(key);
+  const YAML::Node n = doc_->at(join(path_, key));
+  if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (one of: " + join_list(allowed) + ")");
+  if (!n.IsScalar()) fail(key, "expected one of: " + join_list(allowed));
+  for (const auto& a : allowed)
+    if (n.Scalar() == a) return a;
+  fail(key, "not allowed; allowed: " + join_list(allowed));
+}
+
+std::vector<double> ConfigNode::numbers(const std::string& key, Range r, int min_size, int max_size) const {
+  doc_->asked[path_].insert(key);
+  const YAML::Node n = doc_->at(join(path_, key));
+  const std::string sizes = (min_size == max_size) ? std::to_string(min_size)
+                            : std::to_string(min_size) + (max_size == std::numeric_limits<int>::max()
+                                                              ? " or more" : " to " + std::to_string(max_size));
+  if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (a list of " + sizes + " " + r.describe() + ")");
+  if (!n.IsSequence()) fail(key, "expected a list of " + sizes + " " + r.describe());
+  const int size = static_cast<int>(n.size());
+  if (size < min_size || size > max_size) fail(key, "expected a list of " + sizes + " " + r.describe());
+  std::vector<double> out;
+  for (int i = 0; i < size; ++i) {
+    double v = 0.0;
+    if (!n[i].IsScalar() || !parse_double(n[i].Scalar(), v) || std::isnan(v))
+      fail(key, "element " + std::to_string(i) + " is not a number");
+    if (!r.contains(v)) fail(key, "element " + std::to_string(i) + " out of range; allowed: " + r.describe());
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<int> ConfigNode::integers(const std::string& key, int lo, int hi, int min_size, int max_size) const {
+  const std::vector<double> v = numbers(key, Range::closed(lo, hi), min_size, max_size);
+  std::vector<int> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v[i] != std::floor(v[i])) fail(key, "element " + std::to_string(i) + " is not an integer");
+    out.push_back(static_cast<int>(v[i]));
+  }
+  return out;
+}
+
+std::vector<std::string> ConfigNode::texts(const std::string& key) const {
+  doc_->asked[path_].insert(key);
+  const YAML::Node n = doc_->at(join(path_, key));
+  if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (a list of texts)");
+  if (!n.IsSequence()) fail(key, "expected a list of texts");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) fail(key, "element " + std::to_string(i) + " is not a text");
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
+Vec2 ConfigNode::vec2(const std::string& key, Range r) const {
+  const std::vector<double> v = numbers(key, r, 2, 2);
+  return Vec2(v[0], v[1]);
+}
+
+// --- optional values ----------------------------------------------------------
+
+#define SEICHE_RECORD_DEFAULT(value_node)                                      \
+  do {                                                                         \
+    doc_->defaults.emplace_back(join(path_, key), YAML::Node(value_node));     \
+  } while (0)
+
+double ConfigNode::number(const std::string& key, double def, Range r) const {
+  if (has(key)) return number(key, r);
+  SEICHE_RECORD_DEFAULT(def);
+  return def;
+}
+
+int ConfigNode::integer(const std::string& key, int def, int lo, int hi) const {
+  if (has(key)) return integer(key, lo, hi);
+  SEICHE_RECORD_DEFAULT(def);
+  return def;
+}
+
+bool ConfigNode::boolean(const std::string& key, bool def) const {
+  if (has(key)) return boolean(key);
+  SEICHE_RECORD_DEFAULT(def);
+  return def;
+}
+
+std::string ConfigNode::text(const std::string& key, const std::string& def) const {
+  if (has(key)) return text(key);
+  SEICHE_RECORD_DEFAULT(def);
+  return def;
+}
+
+std::string ConfigNode::choice(const std::string& key, const std::vector<std::string>& allowed,
+                               const std::string& def) const {
+  if (has(key)) return choice(key, allowed);
+  SEICHE_RECORD_DEFAULT(def);
+  return def;
+}
+
+Vec2 ConfigNode::vec2(const std::string& key, const Vec2& def, Range r) const {
+  if (has(key)) return vec2(key, r);
+  YAML::Node seq(YAML::NodeType::Sequence);
+  seq.push_back(def.x());
+  seq.push_back(def.y());
+  seq.SetStyle(YAML::EmitterStyle::Flow);
+  doc_->defaults.emplace_back(join(path_, key), seq);
+  return def;
+}
+
+#undef SEICHE_RECORD_DEFAULT
+
+// --- whole-document checks ------------------------------------------------------
+
+namespace {
+
+void check_unknown(const ConfigNode::Impl& doc, const YAML::Node& node, const std::string& path,
+                   const std::function<void(const std::string&, const std::string&)>& report) {
+  if (node.IsMap()) {
+    const auto it = doc.asked.find(path);
+    for (const auto& kv : node) {
+      const std::string key = kv.first.Scalar();
+      const bool known = it != doc.asked.end() && it->second.count(key);
+      if (!known) {
+        std::string allowed;
+        if (it != doc.asked.end()) {
+          std::vector<std::string> keys(it->second.begin(), it->second.end());
+          allowed = join_list(keys);
+        }
+        report(join(path, key), allowed.empty() ? std::string("unknown key '") + key + "'"
+                                                : "unknown key '" + key + "'; allowed here: " + allowed);
+        return;
+      }
+      const std::string child = join(path, key);
+      if (doc.sections.count(child)) check_unknown(doc, kv.second, child, report);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string child = path + "[" + std::to_string(i) + "]";
+      if (doc.sections.count(child)) check_unknown(doc, node[i], child, report);
+    }
+  }
+}
+
+}  // namespace
+
+void ConfigNode::check_no_unknown_keys() const {
+  const YAML::Node n = doc_->at(path_);
+  check_unknown(*doc_, n, path_, [&](const std::string& p, const std::string& msg) {
+    throw InputError(doc_->where(p) + ": " + p + ": " + msg);
+  });
+}
+
+std::string ConfigNode::resolved_yaml() const {
+  YAML::Node copy = YAML::Clone(doc_->root);
+  for (const auto& [path, value] : doc_->defaults) {
+    const std::vector<PathToken> tokens = split_path(path);
+    if (tokens.empty()) continue;
+    YAML::Node current;
+    current.reset(copy);
+    bool ok = true;
+    for (std::size_t i = 0; i + 1 < tokens.size() && ok; ++i) {
+      const PathToken& t = tokens[i];
+      YAML::Node next;
+      if (t.index >= 0) {
+        if (!current.IsSequence() || t.index >= static_cast<int>(current.size())) { ok = false; break; }
+        next.reset(current[t.index]);
+      } else {
+        if (!current.IsMap()) { ok = false; break; }
+        next.reset(current[t.key]);
+      }
+      current.reset(next);
+    }
+    if (ok && current.IsMap() && tokens.back().index < 0) current[tokens.back().key] = value;
+  }
+  YAML::Emitter out;
+  out << copy;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace seiche

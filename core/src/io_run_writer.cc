@@ -1,0 +1,373 @@
+// HDF5 run file and XDMF sidecars: see output.h. HDF5 handles are wrapped in
+// a small RAII type so every exit path closes them.
+#include <hdf5.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "seiche/core/errors.h"
+#include "seiche/core/output.h"
+
+namespace seiche {
+
+namespace {
+
+class H5Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  H5Handle() = default;
+  H5Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {
+    if (id_ < 0) throw RunError("HDF5 call failed (see the HDF5 error stack above)");
+  }
+  H5Handle(H5Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+  H5Handle& operator=(H5Handle&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = o.id_;
+      closer_ = o.closer_;
+      o.id_ = -1;
+    }
+    return *this;
+  }
+  ~H5Handle() { reset(); }
+  void reset() {
+    if (id_ >= 0 && closer_) closer_(id_);
+    id_ = -1;
+  }
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_ = -1;
+  Closer closer_ = nullptr;
+};
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw RunError("HDF5: " + what + " failed");
+}
+
+void write_string_attribute(hid_t obj, const std::string& name, const std::string& value) {
+  H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  check(H5Tset_size(type, value.empty() ? 1 : value.size()), "H5Tset_size");
+  check(H5Tset_strpad(type, H5T_STR_NULLTERM), "H5Tset_strpad");
+  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  if (H5Aexists(obj, name.c_str()) > 0) check(H5Adelete(obj, name.c_str()), "H5Adelete");
+  H5Handle attr(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  const std::string padded = value.empty() ? std::string(1, '\0') : value;
+  check(H5Awrite(attr, type, padded.data()), "H5Awrite " + name);
+}
+
+void write_double_attribute(hid_t obj, const std::string& name, double value) {
+  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  if (H5Aexists(obj, name.c_str()) > 0) check(H5Adelete(obj, name.c_str()), "H5Adelete");
+  H5Handle attr(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "H5Awrite " + name);
+}
+
+// A fixed-size dataset of doubles (rows x cols) or ints.
+template <typename T>
+void write_matrix(hid_t group, const std::string& name, const T* data, hsize_t rows, hsize_t cols, hid_t type) {
+  hsize_t dims[2] = {rows, cols};
+  H5Handle space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+  H5Handle set(H5Dcreate2(group, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (rows * cols > 0) check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dwrite " + name);
+}
+
+std::string now_iso8601() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+struct Series {
+  std::string name;
+  std::string units;
+  std::vector<double> values;
+  H5Handle dataset;
+  hsize_t written = 0;
+};
+
+struct SnapshotRecord {
+  std::string group;
+  double time;
+  std::size_t n_points;
+  std::size_t n_quads;
+  std::vector<std::pair<std::string, int>> point_fields;  // name, components
+  std::vector<std::pair<std::string, int>> cell_fields;
+};
+
+}  // namespace
+
+struct RunWriter::Impl {
+  std::string dir;
+  H5Handle file;
+  H5Handle meta;
+  H5Handle timeseries;
+  H5Handle fields;
+  Series time;
+  std::vector<Series> series;
+  std::map<std::string, std::size_t> index;
+  bool first_row_done = false;
+  bool in_row = false;
+  std::size_t put_cursor = 0;
+  double flush_interval_s = 5.0;
+  std::chrono::steady_clock::time_point last_flush = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  std::map<std::string, std::vector<SnapshotRecord>> snapshots;  // by snapshot name
+
+  void create_dataset(Series& s) {
+    hsize_t dims[1] = {0};
+    hsize_t maxdims[1] = {H5S_UNLIMITED};
+    H5Handle space(H5Screate_simple(1, dims, maxdims), H5Sclose);
+    H5Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    hsize_t chunk[1] = {4096};
+    check(H5Pset_chunk(plist, 1, chunk), "H5Pset_chunk");
+    s.dataset = H5Handle(H5Dcreate2(timeseries, s.name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist,
+                                    H5P_DEFAULT), H5Dclose);
+    write_string_attribute(s.dataset, "units", s.units);
+  }
+
+  void append(Series& s) {
+    const hsize_t n = s.values.size();
+    if (n == s.written) return;
+    hsize_t newsize[1] = {n};
+    check(H5Dset_extent(s.dataset, newsize), "H5Dset_extent " + s.name);
+    H5Handle filespace(H5Dget_space(s.dataset), H5Sclose);
+    hsize_t start[1] = {s.written};
+    hsize_t count[1] = {n - s.written};
+    check(H5Sselect_hyperslab(filespace, H5S_SELECT_SET, start, nullptr, count, nullptr), "H5Sselect_hyperslab");
+    H5Handle memspace(H5Screate_simple(1, count, nullptr), H5Sclose);
+    check(H5Dwrite(s.dataset, H5T_NATIVE_DOUBLE, memspace, filespace, H5P_DEFAULT, s.values.data() + s.written),
+          "H5Dwrite " + s.name);
+    s.written = n;
+  }
+
+  void write_xdmf(const std::string& name) const {
+    const auto& records = snapshots.at(name);
+    std::ofstream x(dir + "/" + name + ".xdmf");
+    x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+      << "  <Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const auto& r : records) {
+      const std::string h5 = "run.h5:" + r.group;
+      x << "   <Grid Name=\"" << name << "\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << r.time << "\"/>\n";
+      if (r.n_quads > 0) {
+        x << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << r.n_quads << "\">\n"
+          << "     <DataItem Dimensions=\"" << r.n_quads << " 4\" NumberType=\"Int\" Format=\"HDF\">" << h5
+          << "/quads</DataItem>\n    </Topology>\n";
+      } else {
+        x << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << r.n_points << "\"/>\n";
+      }
+      x << "    <Geometry GeometryType=\"XY\">\n     <DataItem Dimensions=\"" << r.n_points
+        << " 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << "/points</DataItem>\n"
+        << "    </Geometry>\n";
+      const auto attribute = [&](const std::pair<std::string, int>& f, const char* center, std::size_t n) {
+        // 2D vectors were padded to 3 components; other multi-component fields
+        // (stress xx, yy, xy) are written as a Matrix of n x k.
+        const char* type = f.second == 1 ? "Scalar" : (f.second == 3 ? "Vector" : "Matrix");
+        x << "    <Attribute Name=\"" << f.first << "\" AttributeType=\"" << type << "\" Center=\"" << center
+          << "\">\n     <DataItem Dimensions=\"" << n;
+        if (f.second > 1) x << " " << f.second;
+        x << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << "/" << f.first
+          << "</DataItem>\n    </Attribute>\n";
+      };
+      for (const auto& f : r.point_fields) attribute(f, "Node", r.n_points);
+      for (const auto& f : r.cell_fields) attribute(f, "Cell", r.n_quads);
+      x << "   </Grid>\n";
+    }
+    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  }
+};
+
+RunWriter::RunWriter(const std::string& dir, const std::string& resolved_scene, double flush_interval_s)
+    : impl_(std::make_unique<Impl>()) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw RunError("cannot create the output folder '" + dir + "': " + ec.message());
+  impl_->dir = dir;
+  impl_->flush_interval_s = flush_interval_s;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  impl_->file = H5Handle(H5Fcreate(file_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  impl_->meta = H5Handle(H5Gcreate2(impl_->file, "/meta", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  impl_->timeseries =
+      H5Handle(H5Gcreate2(impl_->file, "/timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  impl_->fields = H5Handle(H5Gcreate2(impl_->file, "/fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  write_string_attribute(impl_->meta, "scene", resolved_scene);
+  write_string_attribute(impl_->meta, "seiche_version", SEICHE_VERSION);
+  write_string_attribute(impl_->meta, "git_revision", git_revision());
+  write_string_attribute(impl_->meta, "hdf5_version", hdf5_version());
+  write_string_attribute(impl_->meta, "start_time", now_iso8601());
+  write_string_attribute(impl_->meta, "status", "running");
+  impl_->time.name = "time";
+  impl_->time.units = "s";
+  impl_->create_dataset(impl_->time);
+  check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "H5Fflush");
+}
+
+RunWriter::~RunWriter() {
+  try {
+    flush();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->start).count();
+    write_double_attribute(impl_->meta, "wall_time_s", wall);
+    H5Fflush(impl_->file, H5F_SCOPE_GLOBAL);
+  } catch (...) {
+    // Destructors must not throw; the file keeps what the last flush wrote.
+  }
+}
+
+void RunWriter::begin_row(double time) {
+  SEICHE_CHECK(!impl_->in_row, "begin_row called twice");
+  impl_->in_row = true;
+  impl_->put_cursor = 0;
+  impl_->time.values.push_back(time);
+}
+
+void RunWriter::put(const std::string& name, const std::string& units, double value) {
+  SEICHE_CHECK(impl_->in_row, "put outside a row");
+  auto& I = *impl_;
+  if (!I.first_row_done) {
+    if (I.index.count(name)) throw RunError("time series '" + name + "' put twice in one row");
+    Series s;
+    s.name = name;
+    s.units = units;
+    I.create_dataset(s);
+    I.index[name] = I.series.size();
+    I.series.push_back(std::move(s));
+  }
+  // Same order on every row: the cursor makes the common case a direct hit.
+  std::size_t k = I.put_cursor;
+  if (k >= I.series.size() || I.series[k].name != name) {
+    const auto it = I.index.find(name);
+    if (it == I.index.end()) throw RunError("time series '" + name + "' appeared after the first row");
+    k = it->second;
+  }
+  I.series[k].values.push_back(value);
+  I.put_cursor = k + 1;
+}
+
+void RunWriter::end_row() {
+  auto& I = *impl_;
+  SEICHE_CHECK(I.in_row, "end_row without begin_row");
+  I.in_row = false;
+  I.first_row_done = true;
+  const std::size_t n = I.time.values.size();
+  for (auto& s : I.series) {
+    if (s.values.size() != n) throw RunError("time series '" + s.name + "' was not put on every row");
+  }
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - I.last_flush).count() >= I.flush_interval_s) flush();
+}
+
+void RunWriter::flush() {
+  auto& I = *impl_;
+  I.append(I.time);
+  for (auto& s : I.series) I.append(s);
+  check(H5Fflush(I.file, H5F_SCOPE_GLOBAL), "H5Fflush");
+  I.last_flush = std::chrono::steady_clock::now();
+}
+
+void RunWriter::put(const std::string& key, double value, const std::string& units) {
+  auto& I = *impl_;
+  if (H5Lexists(I.meta, key.c_str(), H5P_DEFAULT) > 0) check(H5Ldelete(I.meta, key.c_str(), H5P_DEFAULT), "H5Ldelete");
+  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  H5Handle set(H5Dcreate2(I.meta, key.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+               H5Dclose);
+  check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value), "H5Dwrite " + key);
+  write_string_attribute(set, "units", units);
+  check(H5Fflush(I.file, H5F_SCOPE_GLOBAL), "H5Fflush");
+}
+
+void RunWriter::put_text(const std::string& key, const std::string& value) {
+  write_string_attribute(impl_->meta, key, value);
+  check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "H5Fflush");
+}
+
+void RunWriter::snapshot(const std::vector<Snapshot>& snapshots, double time) {
+  auto& I = *impl_;
+  for (const Snapshot& s : snapshots) {
+    auto& records = I.snapshots[s.name];
+    const std::string base = "/fields/" + s.name;
+    if (records.empty() && H5Lexists(I.fields, s.name.c_str(), H5P_DEFAULT) <= 0) {
+      H5Handle g(H5Gcreate2(I.file, base.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    }
+    char idx[16];
+    std::snprintf(idx, sizeof idx, "%06zu", records.size());
+    const std::string path = base + "/" + idx;
+    H5Handle g(H5Gcreate2(I.file, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    write_double_attribute(g, "time", time);
+    std::vector<double> pts;
+    pts.reserve(2 * s.points.size());
+    for (const auto& p : s.points) {
+      pts.push_back(p[0]);
+      pts.push_back(p[1]);
+    }
+    write_matrix(g.get(), "points", pts.data(), s.points.size(), 2, H5T_NATIVE_DOUBLE);
+    SnapshotRecord rec{path, time, s.points.size(), s.quads.size(), {}, {}};
+    if (!s.quads.empty()) {
+      std::vector<int> q;
+      q.reserve(4 * s.quads.size());
+      for (const auto& c : s.quads) q.insert(q.end(), c.begin(), c.end());
+      write_matrix(g.get(), "quads", q.data(), s.quads.size(), 4, H5T_NATIVE_INT);
+    }
+    const auto write_fields = [&](const std::vector<Field>& fields, std::size_t n,
+                                  std::vector<std::pair<std::string, int>>& out) {
+      for (const Field& f : fields) {
+        if (f.data.size() != n * static_cast<std::size_t>(f.n_components))
+          throw RunError("snapshot '" + s.name + "' field '" + f.name + "' has " + std::to_string(f.data.size()) +
+                         " values, expected " + std::to_string(n * f.n_components));
+        // ParaView reads vectors with 3 components: 2D vectors get a zero z.
+        if (f.n_components == 2) {
+          std::vector<double> padded(3 * n, 0.0);
+          for (std::size_t i = 0; i < n; ++i) {
+            padded[3 * i] = f.data[2 * i];
+            padded[3 * i + 1] = f.data[2 * i + 1];
+          }
+          write_matrix(g.get(), f.name, padded.data(), n, 3, H5T_NATIVE_DOUBLE);
+        } else {
+          write_matrix(g.get(), f.name, f.data.data(), n, static_cast<hsize_t>(f.n_components), H5T_NATIVE_DOUBLE);
+        }
+        H5Handle set(H5Dopen2(g, f.name.c_str(), H5P_DEFAULT), H5Dclose);
+        write_string_attribute(set, "units", f.units);
+        out.emplace_back(f.name, f.n_components == 2 ? 3 : f.n_components);
+      }
+    };
+    write_fields(s.point_fields, s.points.size(), rec.point_fields);
+    write_fields(s.cell_fields, s.quads.size(), rec.cell_fields);
+    records.push_back(rec);
+    I.write_xdmf(s.name);
+  }
+  check(H5Fflush(I.file, H5F_SCOPE_GLOBAL), "H5Fflush");
+}
+
+const std::vector<double>& RunWriter::times() const { return impl_->time.values; }
+
+std::vector<std::pair<std::string, std::vector<double>>> RunWriter::series() const {
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  for (const auto& s : impl_->series) out.emplace_back(s.name, s.values);
+  return out;
+}
+
+std::vector<double> RunWriter::series(const std::string& name) const {
+  const auto it = impl_->index.find(name);
+  return it == impl_->index.end() ? std::vector<double>{} : impl_->series[it->second].values;
+}
+
+const std::string& RunWriter::directory() const { return impl_->dir; }
+std::string RunWriter::file_path() const { return impl_->dir + "/run.h5"; }
+
+std::string hdf5_version() {
+  unsigned maj = 0, min = 0, rel = 0;
+  H5get_libversion(&maj, &min, &rel);
+  return std::to_string(maj) + "." + std::to_string(min) + "." + std::to_string(rel);
+}
+
+std::string git_revision() { return SEICHE_GIT_REVISION; }
+
+}  // namespace seiche

@@ -1,0 +1,110 @@
+// The two sides of a coupled run, as the coupler sees them. The coupler
+// depends on these interfaces only; solid_dealii and fluid_sph each implement
+// their side in an adapter file, and tests/ implement them with fakes.
+//
+// Call order of one coupled step [t, t + dt] (CoupledModel::step):
+//   1. fluid.begin_step(t, dt)          first half kick and drift: trial positions
+//   2. structure.solve_step(t, dt, f)   plate step under the contact forces f
+//                                       (Newton to convergence; may be called again
+//                                       for the same step, restarting from t)
+//   3. detection                        swept particle vs. boundary edge tests
+//   4. invader block (paper Eq. 14)     Schur complement through structure.compliance()
+//   5. structure.solve_step(t, dt, f)   again, with the contact forces of the block
+//   6. fluid.correct(...), add_force    corrections of the invaders
+//   7. structure.accept_step(), fluid.end_step(t, dt)   final kick
+//
+// Why a Schur complement and not the solid's matrix assembled into the block:
+// the invader block is tiny (tens of rows) and changes every step, while the
+// plate's effective stiffness is fixed within a step and already factorised by
+// the plate solver. Asking the solid for K_eff^-1 applied to a few nodal loads
+// (compliance) reuses that factorisation, keeps the solid's matrix format
+// private to it, and lets a rigid structure answer "zero".
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "seiche/core/types.h"
+
+namespace seiche::coupling {
+
+/// One straight boundary edge between two boundary nodes. Edges of a closed
+/// boundary are listed counter-clockwise, so the outward normal of edge (a, b)
+/// is (b - a) rotated by -90 degrees: n = (dy, -dx) / |b - a|.
+struct BoundaryEdge {
+  int a = 0;  ///< boundary node index ("F" in the paper)
+  int b = 0;  ///< boundary node index ("S" in the paper)
+};
+
+/// A nodal load at a boundary node (N, in the 2D per-metre sense: N/m).
+struct NodalLoad {
+  int node = 0;
+  Vec2 force{0.0, 0.0};
+};
+
+/// The structure side: an elastic plate (solid_dealii), a rigid wall (coupler/),
+/// or a fake in tests.
+class Structure {
+ public:
+  virtual ~Structure() = default;
+  virtual std::string name() const = 0;
+
+  // --- boundary (indices are boundary-node indices, 0 .. n_boundary_nodes()-1) ---
+  virtual std::size_t n_boundary_nodes() const = 0;
+  virtual const std::vector<BoundaryEdge>& boundary_edges() const = 0;
+  /// Position at the start of the current step (m).
+  virtual Vec2 position_old(int node) const = 0;
+  /// Position of the current trial state (after the last solve_step) (m).
+  virtual Vec2 position(int node) const = 0;
+  /// Velocity of the current trial state (m/s).
+  virtual Vec2 velocity(int node) const = 0;
+
+  // --- one step ---
+  /// Advance from the accepted state at t to a trial state at t + dt, with the
+  /// given external loads on boundary nodes held over the step (added to the
+  /// structure's own loads). Calling it again for the same step restarts from
+  /// the accepted state. Throws RunError on failure.
+  virtual void solve_step(double t, double dt, const std::vector<NodalLoad>& loads) = 0;
+  /// Linear response of the trial state: boundary-node displacement increments
+  /// du (size n_boundary_nodes()) produced by the extra loads, through the
+  /// effective (time-discrete) tangent of the last solve_step. A rigid
+  /// structure returns zeros.
+  virtual void compliance(const std::vector<NodalLoad>& loads, std::vector<Vec2>& du) const = 0;
+  /// Make the trial state the accepted state.
+  virtual void accept_step() = 0;
+};
+
+/// A straight segment (current positions) that fluid pairs must not cross.
+struct Barrier {
+  Vec2 a;
+  Vec2 b;
+};
+
+/// The fluid side: fluid_sph's particles, or a scripted particle set in tests.
+class ParticleSystem {
+ public:
+  virtual ~ParticleSystem() = default;
+  virtual std::size_t n_particles() const = 0;
+  /// Positions at the start of the step and after the drift (m), velocities
+  /// after the drift (m/s), masses (kg per metre of width).
+  virtual const std::vector<Vec2>& positions_old() const = 0;
+  virtual const std::vector<Vec2>& positions() const = 0;
+  virtual const std::vector<Vec2>& velocities() const = 0;
+  virtual const std::vector<double>& masses() const = 0;
+
+  /// First half kick and drift over [t, t + dt].
+  virtual void begin_step(double t, double dt) = 0;
+  /// Position and velocity correction of one particle (between drift and final kick).
+  virtual void correct(std::size_t i, const Vec2& dx, const Vec2& dv) = 0;
+  /// External force on one particle for the final kick of this step (N/m).
+  virtual void add_force(std::size_t i, const Vec2& f) = 0;
+  /// Segments that no kernel pair may cross (the structures' boundaries).
+  virtual void set_barriers(const std::vector<Barrier>& barriers) = 0;
+  /// Forces at the corrected positions and the final half kick.
+  virtual void end_step(double t, double dt) = 0;
+  /// Largest dt the fluid allows now (s).
+  virtual double stable_dt() const = 0;
+};
+
+}  // namespace seiche::coupling

@@ -1,0 +1,5 @@
+# Every tests/core/test_*.cc goes into one quick executable.
+file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
+if(CORE_TEST_SOURCES)
+  seiche_add_gtest(core_tests SOURCES ${CORE_TEST_SOURCES} LIBS seiche_core LABELS unit)
+endif()
