@@ -138,7 +138,9 @@ std::string Range::describe() const {
     if (std::isinf(v)) return std::string(v > 0 ? "inf" : "-inf");
     return format_number(v);
   };
-  return std::string("numbers in ") + (lo_open ? "(" : "[") + f(lo) + ", " + f(hi) + (hi_open ? ")" : "]");
+  const bool lo_o = lo_open || std::isinf(lo);
+  const bool hi_o = hi_open || std::isinf(hi);
+  return std::string("numbers in ") + (lo_o ? "(" : "[") + f(lo) + ", " + f(hi) + (hi_o ? ")" : "]");
 }
 
 // ---------------------------------------------------------------------------
@@ -313,7 +315,7 @@ double ConfigNode::number(const std::string& key, Range r) const {
   if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (" + r.describe() + ")");
   double v = 0.0;
   if (!n.IsScalar() || !parse_double(n.Scalar(), v)) fail(key, "expected a number");
-  if (!std::isfinite(v) && !(std::isinf(v) && r.contains(v))) fail(key, "expected a finite number");
+  if (!std::isfinite(v)) fail(key, "expected a finite number");
   if (!r.contains(v)) fail(key, "out of range; allowed: " + r.describe());
   return v;
 }
@@ -370,7 +372,7 @@ std::vector<double> ConfigNode::numbers(const std::string& key, Range r, int min
   std::vector<double> out;
   for (int i = 0; i < size; ++i) {
     double v = 0.0;
-    if (!n[i].IsScalar() || !parse_double(n[i].Scalar(), v) || std::isnan(v))
+    if (!n[i].IsScalar() || !parse_double(n[i].Scalar(), v) || !std::isfinite(v))
       fail(key, "element " + std::to_string(i) + " is not a number");
     if (!r.contains(v)) fail(key, "element " + std::to_string(i) + " out of range; allowed: " + r.describe());
     out.push_back(v);
