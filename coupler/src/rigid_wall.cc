@@ -1,0 +1,62 @@
+// Rigid wall: prescribed motion, zero compliance (rigid_wall.h).
+#include "seiche/coupler/rigid_wall.h"
+
+#include <cmath>
+
+#include "seiche/core/errors.h"
+#include "seiche/coupler/geometry.h"
+
+namespace seiche::coupling {
+
+Vec2 RigidMotion::displacement(double t) const {
+  if (type == Type::fixed) return Vec2::Zero();
+  const double w = 2.0 * M_PI * frequency;
+  return amplitude * (std::sin(w * t + phase) - std::sin(phase));
+}
+
+Vec2 RigidMotion::velocity(double t) const {
+  if (type == Type::fixed) return Vec2::Zero();
+  const double w = 2.0 * M_PI * frequency;
+  return amplitude * (w * std::cos(w * t + phase));
+}
+
+RigidWall::RigidWall(std::string name, std::vector<Vec2> vertices, RigidMotion motion,
+                     double max_edge_length)
+    : name_(std::move(name)), corners_(std::move(vertices)), motion_(motion) {
+  SEICHE_CHECK(corners_.size() >= 3, "rigid wall '" + name_ + "' needs at least 3 vertices");
+  SEICHE_CHECK(polygon_signed_area(corners_) > 0.0,
+               "rigid wall '" + name_ + "' vertices must be counter-clockwise");
+  SEICHE_CHECK(max_edge_length > 0.0, "max_edge_length must be positive");
+  for (std::size_t k = 0; k < corners_.size(); ++k) {
+    const Vec2& a = corners_[k];
+    const Vec2& b = corners_[(k + 1) % corners_.size()];
+    const double len = (b - a).norm();
+    SEICHE_CHECK(len > 0.0, "rigid wall '" + name_ + "' has two equal consecutive vertices");
+    const int parts = std::isfinite(max_edge_length)
+                          ? std::max(1, static_cast<int>(std::ceil(len / max_edge_length - 1e-9)))
+                          : 1;
+    for (int p = 0; p < parts; ++p) reference_.push_back(a + (b - a) * (double(p) / parts));
+  }
+  const int n = static_cast<int>(reference_.size());
+  for (int k = 0; k < n; ++k) edges_.push_back({k, (k + 1) % n});
+}
+
+std::vector<Vec2> RigidWall::rectangle(const Vec2& corner, const Vec2& size, double angle) {
+  const Vec2 ex(std::cos(angle), std::sin(angle)), ey(-std::sin(angle), std::cos(angle));
+  return {corner, corner + size.x() * ex, corner + size.x() * ex + size.y() * ey,
+          corner + size.y() * ey};
+}
+
+void RigidWall::solve_step(double t, double dt, const std::vector<NodalLoad>&) {
+  // The motion is prescribed: loads change nothing (they are the wall's reaction).
+  d_new_ = motion_.displacement(t + dt);
+  v_new_ = motion_.velocity(t + dt);
+}
+
+void RigidWall::compliance(const std::vector<NodalLoad>&, std::vector<Vec2>& du) const {
+  du.assign(reference_.size(), Vec2::Zero());
+}
+
+void RigidWall::accept_step() { d_old_ = d_new_; }
+
+}  // namespace seiche::coupling
