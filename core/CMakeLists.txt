@@ -11,9 +11,9 @@ target_compile_definitions(seiche_core PUBLIC SEICHE_VERSION="${PROJECT_VERSION}
 # two HDF5 libraries, so seiche_io uses the same one when deal.II is built.
 find_package(PkgConfig REQUIRED)
 if(SEICHE_WITH_DEALII)
-  pkg_check_modules(SEICHE_HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+  pkg_check_modules(SEICHE_HDF5 REQUIRED IMPORTED_TARGET GLOBAL hdf5-openmpi)
 else()
-  pkg_check_modules(SEICHE_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
+  pkg_check_modules(SEICHE_HDF5 REQUIRED IMPORTED_TARGET GLOBAL hdf5-serial)
 endif()
 file(GLOB SEICHE_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io_*.cc)
 add_library(seiche_io STATIC ${SEICHE_IO_SOURCES})

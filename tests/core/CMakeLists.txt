@@ -3,3 +3,6 @@ file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*
 if(CORE_TEST_SOURCES)
   seiche_add_gtest(core_tests SOURCES ${CORE_TEST_SOURCES} LIBS seiche_core LABELS unit)
 endif()
+
+# The HDF5 run writer (links seiche_io and HDF5).
+seiche_add_gtest(io_tests SOURCES io_test_run_writer.cc LIBS seiche_io PkgConfig::SEICHE_HDF5 LABELS unit)
