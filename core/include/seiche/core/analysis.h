@@ -1,0 +1,86 @@
+// Small measurements on sampled signals (tip displacement, water level,
+// excitation), used by models' `finish()` and by the reports.
+//
+// Every function takes the sample times `t` (s, strictly increasing) and
+// values `y` (any unit) of the same size; a size mismatch or non-increasing
+// times throw RunError. Functions that need a feature the signal may lack
+// (two crossings, two peaks) return std::nullopt instead of a made-up number.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace seiche::analysis {
+
+struct Peak {
+  std::size_t index = 0;  ///< sample index of the discrete extremum
+  double time = 0.0;      ///< s, refined by the parabola through the 3 samples around it
+  double value = 0.0;     ///< refined value (same unit as y)
+  double prominence = 0.0;  ///< height above the higher of the two surrounding bases (always >= 0)
+};
+
+struct PeakOptions {
+  bool maxima = true;           ///< false: find minima (values and prominences of -y, values returned as y)
+  double min_prominence = 0.0;  ///< keep peaks at least this prominent (unit of y)
+  double min_separation = 0.0;  ///< s; of two peaks closer than this, keep the larger
+  bool refine = true;           ///< parabolic refinement of time and value
+};
+
+/// Local extrema in time order. Prominence as in topography: from the peak,
+/// go each way until a higher sample or the end; the base on that side is the
+/// lowest sample passed; prominence = peak - max(left base, right base).
+/// A flat top counts once, at its middle sample. The first and last samples are never peaks.
+std::vector<Peak> find_peaks(const std::vector<double>& t, const std::vector<double>& y,
+                             const PeakOptions& options = {});
+
+enum class Crossing { up, down, both };
+
+/// Times where y crosses `level`, by linear interpolation between samples.
+/// `up`: from below to at-or-above; `down`: from above to at-or-below.
+std::vector<double> level_crossings(const std::vector<double>& t, const std::vector<double>& y,
+                                    double level = 0.0, Crossing direction = Crossing::both);
+
+/// First period: time between the first two upward crossings of `level`.
+std::optional<double> first_period_from_crossings(const std::vector<double>& t,
+                                                  const std::vector<double>& y, double level = 0.0);
+
+/// First period: time between the first two peaks found with `options`.
+std::optional<double> first_period_from_peaks(const std::vector<double>& t, const std::vector<double>& y,
+                                              const PeakOptions& options = {});
+
+/// Damping ratio by the logarithmic decrement of the successive maxima of
+/// y - level (`options.maxima` is forced true; peaks at or below level are
+/// dropped). With amplitudes x_0 .. x_m, delta is the slope of a least-squares
+/// line through ln x_k against k (for m = 1 it is ln(x_0 / x_1)), and
+/// zeta = delta / sqrt(4 pi^2 + delta^2). `max_cycles` > 0 limits m.
+/// Needs two peaks.
+std::optional<double> damping_ratio_log_decrement(const std::vector<double>& t, const std::vector<double>& y,
+                                                  double level = 0.0, const PeakOptions& options = {},
+                                                  int max_cycles = 0);
+
+/// Mean frequency (Hz) from the upward crossings of `level`: (K - 1) / (c_K - c_1)
+/// for K crossings. Needs two crossings.
+std::optional<double> dominant_frequency_crossings(const std::vector<double>& t, const std::vector<double>& y,
+                                                   double level = 0.0);
+
+/// Frequency (Hz) of the largest spectral peak in [f_min, f_max]: the signal
+/// is resampled uniformly (linear interpolation, as many samples as given),
+/// its mean removed, Hann-windowed, zero-padded to at least 4x and
+/// transformed by a radix-2 FFT; the peak bin is refined by a parabola through
+/// the log-magnitudes of it and its neighbours. Needs 8 samples and a peak
+/// inside the band.
+std::optional<double> dominant_frequency_dft(const std::vector<double>& t, const std::vector<double>& y,
+                                             double f_min = 0.0,
+                                             double f_max = std::numeric_limits<double>::infinity());
+
+/// Time average of the piecewise-linear signal over [t0, t1] (exact
+/// trapezoids, end points interpolated). The window must lie inside the data
+/// and t1 > t0.
+double mean_over_window(const std::vector<double>& t, const std::vector<double>& y, double t0, double t1);
+
+/// Linear interpolation of the samples at x (clamped to the end values outside).
+double interpolate(const std::vector<double>& t, const std::vector<double>& y, double x);
+
+}  // namespace seiche::analysis

@@ -1,0 +1,259 @@
+// Signal measurements: see analysis.h.
+#include "seiche/core/analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <string>
+
+#include "seiche/core/errors.h"
+
+namespace seiche::analysis {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+void check_samples(const std::vector<double>& t, const std::vector<double>& y, const char* who) {
+  if (t.size() != y.size())
+    throw RunError(std::string("analysis::") + who + ": " + std::to_string(t.size()) + " times but " +
+                   std::to_string(y.size()) + " values");
+  for (std::size_t i = 0; i + 1 < t.size(); ++i)
+    if (!(t[i + 1] > t[i]))
+      throw RunError(std::string("analysis::") + who + ": times not strictly increasing at sample " +
+                     std::to_string(i + 1));
+}
+
+// Vertex of the parabola through three points (x_k, y_k); falls back to the
+// middle point when they are collinear or the vertex leaves the bracket.
+void parabola_vertex(double x0, double y0, double x1, double y1, double x2, double y2, double& xv, double& yv) {
+  const double d0 = (y1 - y0) / (x1 - x0), d1 = (y2 - y1) / (x2 - x1);
+  const double curvature = (d1 - d0) / (x2 - x0);  // half the second derivative
+  xv = x1;
+  yv = y1;
+  if (curvature == 0.0) return;
+  // y = y1 + b (x - x1) + c (x - x1)^2 with b the slope at x1.
+  const double b = d0 + curvature * (x1 - x0);
+  const double x = x1 - b / (2.0 * curvature);
+  if (x < x0 || x > x2) return;
+  xv = x;
+  yv = y1 - b * b / (4.0 * curvature);
+}
+
+void fft_in_place(std::vector<std::complex<double>>& a) {
+  const std::size_t n = a.size();
+  for (std::size_t i = 1, j = 0; i < n; ++i) {
+    std::size_t bit = n >> 1;
+    for (; j & bit; bit >>= 1) j ^= bit;
+    j ^= bit;
+    if (i < j) std::swap(a[i], a[j]);
+  }
+  for (std::size_t len = 2; len <= n; len <<= 1) {
+    const std::complex<double> w_len = std::polar(1.0, -2.0 * pi / static_cast<double>(len));
+    for (std::size_t i = 0; i < n; i += len) {
+      std::complex<double> w(1.0, 0.0);
+      for (std::size_t k = 0; k < len / 2; ++k) {
+        const std::complex<double> u = a[i + k], v = a[i + k + len / 2] * w;
+        a[i + k] = u + v;
+        a[i + k + len / 2] = u - v;
+        w *= w_len;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+double interpolate(const std::vector<double>& t, const std::vector<double>& y, double x) {
+  if (t.empty()) throw RunError("analysis::interpolate: no samples");
+  if (x <= t.front()) return y.front();
+  if (x >= t.back()) return y.back();
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin()) - 1;
+  const double s = (x - t[i]) / (t[i + 1] - t[i]);
+  return (1.0 - s) * y[i] + s * y[i + 1];
+}
+
+std::vector<Peak> find_peaks(const std::vector<double>& t, const std::vector<double>& y_in,
+                             const PeakOptions& options) {
+  check_samples(t, y_in, "find_peaks");
+  const double sign = options.maxima ? 1.0 : -1.0;
+  std::vector<double> y(y_in.size());
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = sign * y_in[i];
+  const std::size_t n = y.size();
+
+  std::vector<Peak> peaks;
+  std::size_t i = 1;
+  while (i + 1 < n) {
+    if (!(y[i] > y[i - 1])) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;  // end of a possible plateau
+    while (j + 1 < n && y[j + 1] == y[i]) ++j;
+    if (j + 1 < n && y[j + 1] < y[i]) {
+      Peak p;
+      p.index = (i + j) / 2;
+      // Prominence: walk out to the first higher sample on each side.
+      double left_base = y[i];
+      for (std::size_t k = i; k-- > 0;) {
+        if (y[k] > y[i]) break;
+        left_base = std::min(left_base, y[k]);
+      }
+      double right_base = y[i];
+      for (std::size_t k = j + 1; k < n; ++k) {
+        if (y[k] > y[i]) break;
+        right_base = std::min(right_base, y[k]);
+      }
+      p.prominence = y[i] - std::max(left_base, right_base);
+      p.time = t[p.index];
+      p.value = y[p.index];
+      if (options.refine && i == j)
+        parabola_vertex(t[i - 1], y[i - 1], t[i], y[i], t[i + 1], y[i + 1], p.time, p.value);
+      if (p.prominence >= options.min_prominence) peaks.push_back(p);
+    }
+    i = j + 1;
+  }
+
+  if (options.min_separation > 0.0 && peaks.size() > 1) {
+    // Keep the largest first; drop any peak within the separation of a kept one.
+    std::vector<std::size_t> order(peaks.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return peaks[a].value > peaks[b].value; });
+    std::vector<bool> keep(peaks.size(), true);
+    for (std::size_t a : order) {
+      if (!keep[a]) continue;
+      for (std::size_t b = 0; b < peaks.size(); ++b)
+        if (b != a && keep[b] && std::abs(peaks[b].time - peaks[a].time) < options.min_separation) keep[b] = false;
+    }
+    std::vector<Peak> kept;
+    for (std::size_t k = 0; k < peaks.size(); ++k)
+      if (keep[k]) kept.push_back(peaks[k]);
+    peaks.swap(kept);
+  }
+  for (Peak& p : peaks) p.value *= sign;
+  return peaks;
+}
+
+std::vector<double> level_crossings(const std::vector<double>& t, const std::vector<double>& y, double level,
+                                    Crossing direction) {
+  check_samples(t, y, "level_crossings");
+  std::vector<double> out;
+  for (std::size_t i = 0; i + 1 < y.size(); ++i) {
+    const double a = y[i] - level, b = y[i + 1] - level;
+    const bool up = a < 0.0 && b >= 0.0;
+    const bool down = a > 0.0 && b <= 0.0;
+    if ((up && direction != Crossing::down) || (down && direction != Crossing::up))
+      out.push_back(t[i] + (t[i + 1] - t[i]) * a / (a - b));
+  }
+  return out;
+}
+
+std::optional<double> first_period_from_crossings(const std::vector<double>& t, const std::vector<double>& y,
+                                                  double level) {
+  const std::vector<double> c = level_crossings(t, y, level, Crossing::up);
+  if (c.size() < 2) return std::nullopt;
+  return c[1] - c[0];
+}
+
+std::optional<double> first_period_from_peaks(const std::vector<double>& t, const std::vector<double>& y,
+                                              const PeakOptions& options) {
+  const std::vector<Peak> p = find_peaks(t, y, options);
+  if (p.size() < 2) return std::nullopt;
+  return p[1].time - p[0].time;
+}
+
+std::optional<double> damping_ratio_log_decrement(const std::vector<double>& t, const std::vector<double>& y,
+                                                  double level, const PeakOptions& options, int max_cycles) {
+  PeakOptions opt = options;
+  opt.maxima = true;
+  std::vector<double> amplitude;
+  for (const Peak& p : find_peaks(t, y, opt))
+    if (p.value > level) amplitude.push_back(p.value - level);
+  if (max_cycles > 0 && static_cast<int>(amplitude.size()) > max_cycles + 1) amplitude.resize(max_cycles + 1);
+  if (amplitude.size() < 2) return std::nullopt;
+  // Least-squares slope of ln(x_k) against k.
+  const double m = static_cast<double>(amplitude.size());
+  double sk = 0.0, sl = 0.0, skk = 0.0, skl = 0.0;
+  for (std::size_t k = 0; k < amplitude.size(); ++k) {
+    const double kk = static_cast<double>(k), l = std::log(amplitude[k]);
+    sk += kk;
+    sl += l;
+    skk += kk * kk;
+    skl += kk * l;
+  }
+  const double delta = -(m * skl - sk * sl) / (m * skk - sk * sk);
+  return delta / std::sqrt(4.0 * pi * pi + delta * delta);
+}
+
+std::optional<double> dominant_frequency_crossings(const std::vector<double>& t, const std::vector<double>& y,
+                                                   double level) {
+  const std::vector<double> c = level_crossings(t, y, level, Crossing::up);
+  if (c.size() < 2) return std::nullopt;
+  return static_cast<double>(c.size() - 1) / (c.back() - c.front());
+}
+
+std::optional<double> dominant_frequency_dft(const std::vector<double>& t, const std::vector<double>& y,
+                                             double f_min, double f_max) {
+  check_samples(t, y, "dominant_frequency_dft");
+  const std::size_t n = t.size();
+  if (n < 8) return std::nullopt;
+  const double dt = (t.back() - t.front()) / static_cast<double>(n - 1);
+  std::vector<double> u(n);
+  double mean = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    u[i] = interpolate(t, y, t.front() + dt * static_cast<double>(i));
+    mean += u[i];
+  }
+  mean /= static_cast<double>(n);
+  std::size_t n_fft = 1;
+  while (n_fft < 4 * n) n_fft <<= 1;
+  std::vector<std::complex<double>> a(n_fft, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hann = 0.5 - 0.5 * std::cos(2.0 * pi * static_cast<double>(i) / static_cast<double>(n - 1));
+    a[i] = (u[i] - mean) * hann;
+  }
+  fft_in_place(a);
+  const double df = 1.0 / (dt * static_cast<double>(n_fft));
+  std::size_t best = 0;
+  double best_mag = 0.0;
+  for (std::size_t k = 1; k < n_fft / 2; ++k) {
+    const double f = df * static_cast<double>(k);
+    if (f < f_min || f > f_max) continue;
+    const double mag = std::abs(a[k]);
+    // Only a local maximum of the spectrum is a peak (not a band edge on a slope).
+    if (mag > best_mag && mag >= std::abs(a[k - 1]) && mag >= std::abs(a[k + 1])) {
+      best = k;
+      best_mag = mag;
+    }
+  }
+  if (best == 0 || best_mag <= 0.0) return std::nullopt;
+  const double lm = std::log(std::max(std::abs(a[best - 1]), 1e-300));
+  const double l0 = std::log(best_mag);
+  const double lp = std::log(std::max(std::abs(a[best + 1]), 1e-300));
+  const double denom = lm - 2.0 * l0 + lp;
+  const double shift = denom != 0.0 ? 0.5 * (lm - lp) / denom : 0.0;
+  return df * (static_cast<double>(best) + std::clamp(shift, -0.5, 0.5));
+}
+
+double mean_over_window(const std::vector<double>& t, const std::vector<double>& y, double t0, double t1) {
+  check_samples(t, y, "mean_over_window");
+  if (t.empty() || !(t1 > t0) || t0 < t.front() || t1 > t.back())
+    throw RunError("analysis::mean_over_window: window [" + std::to_string(t0) + ", " + std::to_string(t1) +
+                   "] s is empty or outside the data [" + (t.empty() ? std::string("none") :
+                   std::to_string(t.front()) + ", " + std::to_string(t.back())) + "] s");
+  double integral = 0.0;
+  double x = t0, yx = interpolate(t, y, t0);
+  std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), t0) - t.begin());
+  while (x < t1) {
+    const double next = i < t.size() ? std::min(t[i], t1) : t1;
+    const double ynext = interpolate(t, y, next);
+    integral += 0.5 * (yx + ynext) * (next - x);
+    x = next;
+    yx = ynext;
+    ++i;
+  }
+  return integral / (t1 - t0);
+}
+
+}  // namespace seiche::analysis

@@ -1,0 +1,157 @@
+// Signal analysis on synthetic damped sines with known period and damping ratio.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "seiche/core/analysis.h"
+#include "seiche/core/errors.h"
+
+namespace {
+
+using namespace seiche::analysis;
+constexpr double pi = 3.14159265358979323846;
+
+struct Signal {
+  std::vector<double> t, y;
+};
+
+// Free vibration y = A exp(-zeta wn t) cos(wd t) + offset, with wd = wn sqrt(1 - zeta^2).
+Signal damped(double period_d, double zeta, double dt, double t_end, double offset = 0.0, double amp = 1.0) {
+  Signal s;
+  const double wd = 2.0 * pi / period_d, wn = wd / std::sqrt(1.0 - zeta * zeta);
+  for (double t = 0.0; t <= t_end + 1e-12; t += dt) {
+    s.t.push_back(t);
+    s.y.push_back(amp * std::exp(-zeta * wn * t) * std::cos(wd * t) + offset);
+  }
+  return s;
+}
+
+TEST(Peaks, DampedSinePeaksAtKnownTimes) {
+  const double T = 0.114, zeta = 0.08;
+  const Signal s = damped(T, zeta, 1e-3, 1.0);
+  PeakOptions opt;
+  opt.min_prominence = 1e-3;
+  const auto p = find_peaks(s.t, s.y, opt);
+  ASSERT_GE(p.size(), 6u);
+  // Maxima of exp(-a t) cos(wd t) are at wd t = 2 pi k - atan(a / wd), k >= 1
+  // (t = 0 is the first sample and never a peak).
+  const double wd = 2.0 * pi / T, a = zeta * wd / std::sqrt(1.0 - zeta * zeta);
+  for (std::size_t k = 0; k < 5; ++k) {
+    const double expect_t = (2.0 * pi * (k + 1) - std::atan(a / wd)) / wd;
+    EXPECT_NEAR(p[k].time, expect_t, 2e-5) << k;
+    EXPECT_NEAR(p[k].value, std::exp(-a * expect_t) * std::cos(wd * expect_t), 1e-5) << k;
+  }
+  opt.maxima = false;
+  const auto m = find_peaks(s.t, s.y, opt);
+  ASSERT_GE(m.size(), 5u);
+  EXPECT_LT(m[0].value, 0.0);
+  EXPECT_NEAR(m[0].time, (pi - std::atan(a / wd)) / wd, 2e-5);
+}
+
+TEST(Peaks, ProminenceAndSeparationRejectRipple) {
+  Signal s;
+  for (int i = 0; i <= 4000; ++i) {
+    const double t = i * 1e-3;
+    s.t.push_back(t);
+    s.y.push_back(std::sin(2.0 * pi * t) + 0.01 * std::sin(2.0 * pi * 40.0 * t));
+  }
+  EXPECT_GT(find_peaks(s.t, s.y).size(), 20u);  // every ripple
+  PeakOptions opt;
+  opt.min_prominence = 0.5;
+  EXPECT_EQ(find_peaks(s.t, s.y, opt).size(), 4u);
+  PeakOptions sep;
+  sep.min_separation = 0.9;  // below the main period of 1 s
+  const auto p = find_peaks(s.t, s.y, sep);
+  ASSERT_EQ(p.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(p[k].time, 0.25 + k, 0.01);
+  // The main peaks' prominence is about the full swing of 2.
+  EXPECT_NEAR(find_peaks(s.t, s.y, opt)[1].prominence, 2.0, 0.05);
+}
+
+TEST(Peaks, PlateauCountsOnceAndEndsAreNotPeaks) {
+  const std::vector<double> t = {0, 1, 2, 3, 4, 5, 6};
+  const std::vector<double> y = {5, 1, 3, 3, 3, 1, 7};
+  const auto p = find_peaks(t, y);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].index, 3u);
+  EXPECT_DOUBLE_EQ(p[0].value, 3.0);
+  EXPECT_DOUBLE_EQ(p[0].prominence, 2.0);
+}
+
+TEST(Period, FromCrossingsAndPeaks) {
+  const double T = 0.568, zeta = 0.05;
+  const Signal s = damped(T, zeta, 2e-3, 3.0, 0.02);
+  const auto pc = first_period_from_crossings(s.t, s.y, 0.02);
+  ASSERT_TRUE(pc.has_value());
+  EXPECT_NEAR(*pc, T, 5e-4);
+  PeakOptions opt;
+  opt.min_prominence = 0.01;
+  const auto pp = first_period_from_peaks(s.t, s.y, opt);
+  ASSERT_TRUE(pp.has_value());
+  EXPECT_NEAR(*pp, T, 1e-4);  // successive maxima of a damped cosine are exactly Td apart
+  const auto fz = dominant_frequency_crossings(s.t, s.y, 0.02);
+  ASSERT_TRUE(fz.has_value());
+  EXPECT_NEAR(*fz, 1.0 / T, 2e-3);
+  // Not enough signal: no made-up answer.
+  const Signal short_s = damped(T, zeta, 2e-3, 0.3);
+  EXPECT_FALSE(first_period_from_crossings(short_s.t, short_s.y).has_value());
+}
+
+TEST(Damping, LogDecrementRecoversZeta) {
+  for (double zeta : {0.01, 0.08, 0.2}) {
+    const Signal s = damped(0.114, zeta, 2e-4, 1.0, -0.003, 0.01);
+    const auto z = damping_ratio_log_decrement(s.t, s.y, -0.003);
+    ASSERT_TRUE(z.has_value());
+    EXPECT_NEAR(*z, zeta, 0.01 * zeta + 2e-4) << zeta;
+    const auto z2 = damping_ratio_log_decrement(s.t, s.y, -0.003, {}, 1);
+    ASSERT_TRUE(z2.has_value());
+    EXPECT_NEAR(*z2, zeta, 0.01 * zeta + 2e-4) << zeta;
+  }
+  const Signal flat = {{0, 1, 2}, {0, 0, 0}};
+  EXPECT_FALSE(damping_ratio_log_decrement(flat.t, flat.y).has_value());
+}
+
+TEST(Frequency, DftPeakWithRefinement) {
+  // Two tones; the band picks one. 5.613 Hz is the plate's first frequency.
+  Signal s;
+  for (int i = 0; i < 3000; ++i) {
+    const double t = i * 1e-3;
+    s.t.push_back(t);
+    s.y.push_back(std::sin(2.0 * pi * 5.613 * t) + 0.3 * std::sin(2.0 * pi * 35.18 * t + 0.3) + 0.5);
+  }
+  const auto f1 = dominant_frequency_dft(s.t, s.y);
+  ASSERT_TRUE(f1.has_value());
+  EXPECT_NEAR(*f1, 5.613, 0.005);  // bins are 0.083 Hz apart (4x zero padding of 3 s)
+  const auto f2 = dominant_frequency_dft(s.t, s.y, 20.0, 60.0);
+  ASSERT_TRUE(f2.has_value());
+  EXPECT_NEAR(*f2, 35.18, 0.005);
+  const Signal d = damped(0.702, 0.02, 5e-3, 10.0);
+  const auto fd = dominant_frequency_dft(d.t, d.y);
+  ASSERT_TRUE(fd.has_value());
+  EXPECT_NEAR(*fd, 1.0 / 0.702, 0.01);
+  const Signal tiny = {{0, 1, 2, 3, 4}, {0, 1, 0, -1, 0}};
+  EXPECT_FALSE(dominant_frequency_dft(tiny.t, tiny.y).has_value());
+}
+
+TEST(Mean, OverWindowIsExactForPiecewiseLinear) {
+  const std::vector<double> t = {0.0, 1.0, 2.0, 4.0};
+  const std::vector<double> y = {0.0, 2.0, 2.0, -2.0};
+  EXPECT_DOUBLE_EQ(mean_over_window(t, y, 0.0, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(mean_over_window(t, y, 0.5, 1.5), 1.75);  // 0.5 * 1.5 + 0.5 * 2
+  EXPECT_NEAR(mean_over_window(t, y, 2.0, 4.0), 0.0, 1e-15);
+  const Signal s = damped(0.5, 0.0, 1e-3, 2.0, 0.7);
+  EXPECT_NEAR(mean_over_window(s.t, s.y, 0.0, s.t.back()), 0.7, 1e-6);
+  EXPECT_THROW(mean_over_window(t, y, -1.0, 1.0), seiche::RunError);
+  EXPECT_THROW(mean_over_window(t, y, 1.0, 1.0), seiche::RunError);
+}
+
+TEST(Input, MismatchedOrUnsortedSamplesThrow) {
+  EXPECT_THROW(find_peaks({0, 1, 2}, {0, 1}), seiche::RunError);
+  EXPECT_THROW(level_crossings({0, 2, 1}, {0, 1, 0}), seiche::RunError);
+  EXPECT_EQ(level_crossings({0, 1, 2, 3}, {-1, 0, 1, -1}, 0.0, Crossing::both).size(), 2u);
+  EXPECT_NEAR(level_crossings({0, 1}, {-1, 3}, 0.0, Crossing::up)[0], 0.25, 1e-15);
+  EXPECT_TRUE(level_crossings({0, 1}, {-1, 3}, 0.0, Crossing::down).empty());
+}
+
+}  // namespace
