@@ -1,0 +1,143 @@
+// CoupledModel: SPH particles and one or more structures coupled through
+// node-to-line contact (paper section 2.3, PHYSICS.md section 4), as one
+// seiche::Model for the application's time loop.
+//
+// One step [t, t + dt] in the order fixed by interfaces.h:
+//   1. fluid.begin_step             first half kick and drift (trial positions)
+//   2. structure.solve_step(f0)     each structure, with last step's contact loads
+//                                   f0 as predictor
+//   3. detection                    swept particle vs. boundary edge (detection.h)
+//   4. invader block                per structure, Schur complement (invader_block.h)
+//   5. structure.solve_step(f)      again with the block's contact loads, if changed
+//   6. fluid.correct(i, dx, dx/dt), fluid.add_force(i, lambda n)
+//   7. structure.accept_step, fluid.set_barriers(edges), fluid.end_step
+// The correction and the force are consistent with the leap-frog step: a
+// force lambda n held over the step adds dt/2 lambda/m to the half-step
+// velocity (moving the particle by dt^2 lambda / (2 m) = dx in the drift) and
+// dt/2 lambda/m in the final kick, so the particle receives the impulse
+// lambda n dt in total, equal and opposite to what the structure receives.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seiche/core/excitation.h"
+#include "seiche/core/model.h"
+#include "seiche/core/scene.h"
+#include "seiche/coupler/detection.h"
+#include "seiche/coupler/interfaces.h"
+#include "seiche/coupler/invader_block.h"
+#include "seiche/coupler/rigid_wall.h"
+
+namespace seiche {
+class ConfigNode;
+}
+
+namespace seiche::coupling {
+
+/// One rigid wall of the `coupling.rigid_walls` list.
+struct RigidWallParams {
+  std::string name;
+  std::vector<Vec2> vertices;  ///< counter-clockwise polygon at t = 0 (m)
+  RigidMotion motion;
+  double edge_length = std::numeric_limits<double>::infinity();  ///< m
+};
+
+/// The `coupling:` section (docs/coupler.md lists the keys).
+struct CouplingParams {
+  int active_set_max_iterations = 20;
+  /// The coupler's dt limit keeps the largest displacement per step (particle
+  /// speed plus boundary speed, times dt) below this fraction of the thinnest
+  /// structure's thickness.
+  double tunnelling_fraction = 0.25;
+  bool energy_budget = true;
+  std::vector<RigidWallParams> rigid_walls;
+
+  /// Reads and validates the section; walls must lie inside the tank over
+  /// their whole motion.
+  static CouplingParams read(const ConfigNode& section, const Tank& tank);
+};
+
+/// A structure and, optionally, the Model of the same object (for its own
+/// time series, snapshots and dt limit; null for a bare Structure).
+struct StructurePart {
+  std::shared_ptr<Model> model;
+  std::shared_ptr<Structure> structure;
+};
+
+/// The fluid side: ParticleSystem and, optionally, the Model of the same object.
+struct FluidPart {
+  std::shared_ptr<Model> model;
+  std::shared_ptr<ParticleSystem> particles;
+};
+
+/// What the last step did (for tests and the time series).
+struct CouplingStepReport {
+  int n_invaders = 0;            ///< contacts detected
+  int n_active = 0;              ///< contacts with lambda > 0
+  double max_overlap = 0.0;      ///< largest penetration depth before correction (m)
+  double max_residual_overlap = 0.0;  ///< largest depth left after the final structure solve (m)
+  int active_set_iterations = 0; ///< summed over structures
+  std::vector<Vec2> force;       ///< total contact force on each structure (N/m)
+};
+
+class CoupledModel final : public Model {
+ public:
+  /// Rigid walls of `params` are built here and appended after `structures`.
+  CoupledModel(FluidPart fluid, std::vector<StructurePart> structures, CouplingParams params,
+               BodyForce body_force);
+
+  double stable_dt() const override;
+  void step(double t, double dt) override;
+  void record(TimeSeriesSink& out) const override;
+  std::vector<Snapshot> snapshots() const override;
+  void describe(std::ostream& os) const override;
+  void finish(MetaSink& meta, const std::vector<double>& time,
+              const std::vector<std::pair<std::string, std::vector<double>>>& series) const override;
+
+  /// The coupler's own dt limit (s): tunnelling_fraction * thickness / speed.
+  double coupler_dt_limit() const;
+  /// Thinnest wall of each structure (m), measured once on the initial boundary.
+  const std::vector<double>& thickness() const { return thickness_; }
+  const std::vector<Contact>& last_contacts() const { return contacts_; }
+  const std::vector<double>& last_multipliers() const { return lambda_; }
+  const CouplingStepReport& last_report() const { return report_; }
+  std::size_t n_structures() const { return structures_.size(); }
+  const Structure& structure(std::size_t k) const { return *structures_[k].structure; }
+
+  /// Cumulative work (J/m) since t = 0.
+  struct EnergyBudget {
+    double work_gravity_fluid = 0.0;     ///< of gravity on the water
+    double work_table_fluid = 0.0;       ///< of the table's inertial force on the water
+    double work_contact_fluid = 0.0;     ///< of the contact forces on the water
+    double work_contact_structures = 0.0;///< of the contact loads on the structures
+  };
+  const EnergyBudget& energy() const { return energy_; }
+  /// Kinetic energy of the water (J/m), from the particle system.
+  double kinetic_energy_fluid() const;
+
+ private:
+  void set_barriers();
+
+  FluidPart fluid_;
+  std::vector<StructurePart> structures_;
+  std::vector<const Structure*> structure_ptrs_;
+  CouplingParams params_;
+  BodyForce body_force_;
+  ContactDetector detector_;
+  std::vector<double> thickness_;
+  std::vector<std::vector<NodalLoad>> loads_;  // last contact loads per structure
+  std::vector<Contact> contacts_;
+  std::vector<double> lambda_;
+  CouplingStepReport report_;
+  EnergyBudget energy_;
+};
+
+/// Smallest distance (m) between a boundary node and a non-incident edge facing
+/// it (outward normals more than 120 degrees apart): the wall thickness of a
+/// thin plate, the short side of a rectangle. +inf if nothing faces.
+double boundary_thickness(const Structure& s);
+
+}  // namespace seiche::coupling

@@ -1,0 +1,286 @@
+// CoupledModel: the coupled step, its dt limit, time series and energy budget.
+#include "seiche/coupler/coupled_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <ostream>
+
+#include "seiche/core/errors.h"
+#include "seiche/coupler/geometry.h"
+
+namespace seiche::coupling {
+
+double boundary_thickness(const Structure& s) {
+  const std::size_t n = s.n_boundary_nodes();
+  const auto& edges = s.boundary_edges();
+  std::vector<Vec2> x(n), node_normal(n, Vec2::Zero());
+  for (std::size_t k = 0; k < n; ++k) x[k] = s.position(static_cast<int>(k));
+  std::vector<Vec2> edge_n(edges.size());
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    edge_n[e] = edge_normal(x[edges[e].a], x[edges[e].b]);
+    node_normal[edges[e].a] += edge_n[e];
+    node_normal[edges[e].b] += edge_n[e];
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double len = node_normal[k].norm();
+    if (len == 0.0) continue;
+    const Vec2 nk = node_normal[k] / len;
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const int a = edges[e].a, b = edges[e].b;
+      if (a == static_cast<int>(k) || b == static_cast<int>(k)) continue;
+      // Facing: normals more than 120 degrees apart (opposite faces of a wall).
+      if (nk.dot(edge_n[e]) >= -0.5) continue;
+      best = std::min(best, point_edge_projection(x[k], x[a], x[b]).distance);
+    }
+  }
+  return best;
+}
+
+CoupledModel::CoupledModel(FluidPart fluid, std::vector<StructurePart> structures,
+                           CouplingParams params, BodyForce body_force)
+    : fluid_(std::move(fluid)),
+      structures_(std::move(structures)),
+      params_(std::move(params)),
+      body_force_(std::move(body_force)) {
+  SEICHE_CHECK(fluid_.particles != nullptr, "CoupledModel needs a particle system");
+  for (const auto& w : params_.rigid_walls)
+    structures_.push_back(
+        {nullptr, std::make_shared<RigidWall>(w.name, w.vertices, w.motion, w.edge_length)});
+  for (const auto& p : structures_) {
+    SEICHE_CHECK(p.structure != nullptr, "CoupledModel: a structure part without a structure");
+    structure_ptrs_.push_back(p.structure.get());
+    thickness_.push_back(boundary_thickness(*p.structure));
+  }
+  loads_.assign(structures_.size(), {});
+  report_.force.assign(structures_.size(), Vec2::Zero());
+  set_barriers();
+}
+
+void CoupledModel::set_barriers() {
+  std::vector<Barrier> barriers;
+  for (const Structure* s : structure_ptrs_)
+    for (const auto& e : s->boundary_edges()) barriers.push_back({s->position(e.a), s->position(e.b)});
+  fluid_.particles->set_barriers(barriers);
+}
+
+double CoupledModel::coupler_dt_limit() const {
+  // Why a limit although the swept test cannot miss a crossing: the moving
+  // edge is linearised over the step and the invader block is linear in the
+  // overlap; keeping every relative displacement below a fraction of the wall
+  // thickness keeps an invader nearer the face it entered than the opposite
+  // one, so the "inside" fallback and the linearisation stay right.
+  const double thin = *std::min_element(thickness_.begin(), thickness_.end());
+  if (!std::isfinite(thin)) return std::numeric_limits<double>::infinity();
+  double v_fluid = 0.0;
+  for (const Vec2& v : fluid_.particles->velocities()) v_fluid = std::max(v_fluid, v.squaredNorm());
+  double v_struct = 0.0;
+  for (const Structure* s : structure_ptrs_)
+    for (std::size_t k = 0; k < s->n_boundary_nodes(); ++k)
+      v_struct = std::max(v_struct, s->velocity(static_cast<int>(k)).squaredNorm());
+  const double v = std::sqrt(v_fluid) + std::sqrt(v_struct);
+  if (v == 0.0) return std::numeric_limits<double>::infinity();
+  return params_.tunnelling_fraction * thin / v;
+}
+
+double CoupledModel::stable_dt() const {
+  if (structures_.empty()) return fluid_.particles->stable_dt();
+  double dt = std::min(fluid_.particles->stable_dt(), coupler_dt_limit());
+  if (fluid_.model) dt = std::min(dt, fluid_.model->stable_dt());
+  for (const auto& p : structures_)
+    if (p.model) dt = std::min(dt, p.model->stable_dt());
+  return dt;
+}
+
+double CoupledModel::kinetic_energy_fluid() const {
+  const auto& v = fluid_.particles->velocities();
+  const auto& m = fluid_.particles->masses();
+  double e = 0.0;
+  for (std::size_t i = 0; i < v.size(); ++i) e += 0.5 * m[i] * v[i].squaredNorm();
+  return e;
+}
+
+void CoupledModel::step(double t, double dt) {
+  ParticleSystem& fluid = *fluid_.particles;
+  // 1-2: trial states of both sides; the structures start from last step's
+  // contact loads, so the block only has to find the change.
+  fluid.begin_step(t, dt);
+  for (std::size_t k = 0; k < structures_.size(); ++k)
+    structures_[k].structure->solve_step(t, dt, loads_[k]);
+
+  // 3: invaders.
+  detector_.detect(structure_ptrs_, fluid, contacts_);
+  report_ = CouplingStepReport{};
+  report_.force.assign(structures_.size(), Vec2::Zero());
+  report_.n_invaders = static_cast<int>(contacts_.size());
+  for (const Contact& c : contacts_) report_.max_overlap = std::max(report_.max_overlap, c.depth);
+
+  // 4-5: one block per structure (an invader touches one structure only, so
+  // the structures' blocks do not couple), then the structure under its loads.
+  const auto& masses = fluid.masses();
+  lambda_.assign(contacts_.size(), 0.0);
+  std::vector<Vec2> dx(contacts_.size(), Vec2::Zero());
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    std::vector<std::size_t> ids;
+    std::vector<Contact> mine;
+    for (std::size_t j = 0; j < contacts_.size(); ++j)
+      if (contacts_[j].structure == static_cast<int>(k)) {
+        ids.push_back(j);
+        mine.push_back(contacts_[j]);
+      }
+    if (mine.empty() && loads_[k].empty()) continue;
+    Structure& s = *structures_[k].structure;
+    BlockOptions opts;
+    opts.max_active_set_iterations = params_.active_set_max_iterations;
+    BlockSolution sol;
+    try {
+      sol = solve_invader_block(mine, masses, dt, s, loads_[k], opts);
+    } catch (const RunError& e) {
+      throw RunError(e.what(), "coupler, structure " + s.name(), t);
+    }
+    report_.active_set_iterations += sol.active_set_iterations;
+    report_.n_active += sol.n_active;
+    for (std::size_t q = 0; q < ids.size(); ++q) {
+      lambda_[ids[q]] = sol.lambda[q];
+      dx[ids[q]] = sol.particle_dx[q];
+    }
+    s.solve_step(t, dt, sol.loads);
+    for (const NodalLoad& l : sol.loads) report_.force[k] += l.force;
+    loads_[k] = std::move(sol.loads);
+  }
+
+  // Residual overlap against the structures' final trial state (the
+  // structure's nonlinear solve differs from its linear compliance).
+  const auto& x_trial = fluid.positions();
+  for (std::size_t j = 0; j < contacts_.size(); ++j) {
+    if (lambda_[j] == 0.0) continue;
+    const Contact& c = contacts_[j];
+    const Structure& s = *structure_ptrs_[c.structure];
+    const Vec2 xa = s.position(c.node_a), xb = s.position(c.node_b);
+    const Vec2 n = edge_normal(xa, xb);
+    const Vec2 foot = (1.0 - c.eta) * xa + c.eta * xb;
+    report_.max_residual_overlap =
+        std::max(report_.max_residual_overlap, -n.dot(x_trial[c.particle] + dx[j] - foot));
+  }
+
+  // Energy bookkeeping on the final positions of the step (before end_step).
+  if (params_.energy_budget) {
+    const auto& x0 = fluid.positions_old();
+    std::vector<Vec2> shift(x_trial.size(), Vec2::Zero());
+    for (std::size_t j = 0; j < contacts_.size(); ++j) shift[contacts_[j].particle] = dx[j];
+    const Vec2 g = body_force_.gravity;
+    const double a_table = 0.5 * (body_force_.excitation->acceleration(t) +
+                                  body_force_.excitation->acceleration(t + dt));
+    double w_g = 0.0, w_table = 0.0;
+    for (std::size_t i = 0; i < x_trial.size(); ++i) {
+      const Vec2 d = x_trial[i] + shift[i] - x0[i];
+      w_g += masses[i] * g.dot(d);
+      w_table += -masses[i] * a_table * d.x();
+    }
+    energy_.work_gravity_fluid += w_g;
+    energy_.work_table_fluid += w_table;
+    for (std::size_t j = 0; j < contacts_.size(); ++j) {
+      if (lambda_[j] == 0.0) continue;
+      const std::size_t i = contacts_[j].particle;
+      energy_.work_contact_fluid += lambda_[j] * contacts_[j].normal.dot(x_trial[i] + dx[j] - x0[i]);
+    }
+    for (std::size_t k = 0; k < structures_.size(); ++k) {
+      const Structure& s = *structure_ptrs_[k];
+      for (const NodalLoad& l : loads_[k])
+        energy_.work_contact_structures += l.force.dot(s.position(l.node) - s.position_old(l.node));
+    }
+  }
+
+  // 6: corrections and the contact force for the final kick.
+  for (std::size_t j = 0; j < contacts_.size(); ++j) {
+    if (lambda_[j] == 0.0) continue;
+    fluid.correct(contacts_[j].particle, dx[j], dx[j] / dt);
+    fluid.add_force(contacts_[j].particle, lambda_[j] * contacts_[j].normal);
+  }
+
+  // 7: accept, barriers at the new boundary, final kick.
+  for (auto& p : structures_) p.structure->accept_step();
+  set_barriers();
+  fluid.end_step(t, dt);
+}
+
+void CoupledModel::record(TimeSeriesSink& out) const {
+  if (fluid_.model) fluid_.model->record(out);
+  for (const auto& p : structures_)
+    if (p.model) p.model->record(out);
+  out.put("n_invaders", "1", report_.n_invaders);
+  out.put("n_active_contacts", "1", report_.n_active);
+  out.put("max_overlap", "m", report_.max_overlap);
+  out.put("max_residual_overlap", "m", report_.max_residual_overlap);
+  out.put("active_set_iterations", "1", report_.active_set_iterations);
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    const std::string suffix = (k == 0) ? "" : "_" + structure_ptrs_[k]->name();
+    out.put("contact_force_x" + suffix, "N/m", report_.force[k].x());
+    out.put("contact_force_y" + suffix, "N/m", report_.force[k].y());
+  }
+  if (params_.energy_budget) {
+    out.put("kinetic_energy_fluid", "J/m", kinetic_energy_fluid());
+    out.put("work_gravity_fluid", "J/m", energy_.work_gravity_fluid);
+    out.put("work_table_fluid", "J/m", energy_.work_table_fluid);
+    out.put("work_contact_fluid", "J/m", energy_.work_contact_fluid);
+    out.put("work_contact_structures", "J/m", energy_.work_contact_structures);
+    // The contact removes the normal relative velocity of an invader: it is
+    // inelastic and this is what it dissipates.
+    out.put("contact_dissipation", "J/m",
+            -(energy_.work_contact_fluid + energy_.work_contact_structures));
+  }
+}
+
+std::vector<Snapshot> CoupledModel::snapshots() const {
+  std::vector<Snapshot> out;
+  if (fluid_.model) out = fluid_.model->snapshots();
+  for (const auto& p : structures_) {
+    if (p.model) {
+      auto s = p.model->snapshots();
+      out.insert(out.end(), s.begin(), s.end());
+    } else if (p.structure->n_boundary_nodes() > 0) {
+      // A bare structure (rigid wall): its boundary nodes as points.
+      Snapshot snap;
+      snap.name = "wall_" + p.structure->name();
+      for (std::size_t k = 0; k < p.structure->n_boundary_nodes(); ++k) {
+        const Vec2 x = p.structure->position(static_cast<int>(k));
+        snap.points.push_back({x.x(), x.y()});
+      }
+      out.push_back(std::move(snap));
+    }
+  }
+  return out;
+}
+
+void CoupledModel::describe(std::ostream& os) const {
+  if (fluid_.model) fluid_.model->describe(os);
+  for (const auto& p : structures_)
+    if (p.model) p.model->describe(os);
+  os << "coupling: " << structures_.size() << " structure(s), active-set cap "
+     << params_.active_set_max_iterations << ", tunnelling fraction " << params_.tunnelling_fraction
+     << "\n";
+  for (std::size_t k = 0; k < structures_.size(); ++k)
+    os << "  structure " << structure_ptrs_[k]->name() << ": "
+       << structure_ptrs_[k]->boundary_edges().size() << " boundary edges, thickness "
+       << thickness_[k] << " m\n";
+  os << "  coupler dt limit now: " << coupler_dt_limit() << " s\n";
+}
+
+void CoupledModel::finish(MetaSink& meta, const std::vector<double>& time,
+                          const std::vector<std::pair<std::string, std::vector<double>>>& series) const {
+  if (fluid_.model) fluid_.model->finish(meta, time, series);
+  for (const auto& p : structures_)
+    if (p.model) p.model->finish(meta, time, series);
+  double max_overlap = 0.0, max_residual = 0.0;
+  for (const auto& [name, values] : series) {
+    if (name == "max_overlap")
+      for (double v : values) max_overlap = std::max(max_overlap, v);
+    if (name == "max_residual_overlap")
+      for (double v : values) max_residual = std::max(max_residual, v);
+  }
+  meta.put("coupling_max_overlap", max_overlap, "m");
+  meta.put("coupling_max_residual_overlap", max_residual, "m");
+}
+
+}  // namespace seiche::coupling

@@ -1,0 +1,89 @@
+// The `coupling:` section (docs/coupler.md).
+#include <cmath>
+
+#include "seiche/core/config.h"
+#include "seiche/coupler/coupled_model.h"
+#include "seiche/coupler/geometry.h"
+
+namespace seiche::coupling {
+
+namespace {
+
+std::string fmt(const Vec2& p) {
+  return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+}
+
+RigidMotion read_motion(const ConfigNode& wall) {
+  RigidMotion m;
+  auto section = wall.optional_child("motion");
+  if (!section) return m;
+  const std::string type = section->choice("type", {"fixed", "sine"}, "fixed");
+  if (type == "fixed") return m;
+  m.type = RigidMotion::Type::sine;
+  m.amplitude = section->vec2("amplitude");
+  m.frequency = section->number("frequency", Range::positive());
+  m.phase = section->number("phase_deg", 0.0, Range::closed(-360.0, 360.0)) * M_PI / 180.0;
+  return m;
+}
+
+RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
+  RigidWallParams p;
+  p.name = wall.text("name");
+  const std::string shape = wall.choice("shape", {"rectangle", "polygon"});
+  if (shape == "rectangle") {
+    const Vec2 corner = wall.vec2("corner");
+    const Vec2 size = wall.vec2("size", Range::positive());
+    const double angle = wall.number("angle_deg", 0.0, Range::closed(-360.0, 360.0));
+    p.vertices = RigidWall::rectangle(corner, size, angle * M_PI / 180.0);
+  } else {
+    auto list = wall.child("vertices");
+    const std::size_t n = list.elements().size();
+    if (n < 3) wall.fail("vertices", "a polygon needs at least 3 vertices [x, y]");
+    for (std::size_t k = 0; k < n; ++k) p.vertices.push_back(wall.vec2("vertices[" + std::to_string(k) + "]"));
+    if (polygon_signed_area(p.vertices) <= 0.0)
+      wall.fail("vertices", "list the vertices counter-clockwise (the signed area is not positive)");
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a vertex
+        if (segments_intersect(p.vertices[i], p.vertices[(i + 1) % n], p.vertices[j],
+                               p.vertices[(j + 1) % n]))
+          wall.fail("vertices", "the polygon crosses itself (edges " + std::to_string(i) + " and " +
+                                    std::to_string(j) + ")");
+      }
+  }
+  p.edge_length = wall.number("edge_length", std::numeric_limits<double>::infinity(),
+                              Range::positive());
+  p.motion = read_motion(wall);
+  // Inside the tank over the whole motion: a sine moves each vertex within
+  // the box d in [-|A| (1 + |sin phi|), |A| (1 + |sin phi|)] per component.
+  const double reach = 1.0 + std::abs(std::sin(p.motion.phase));
+  const Vec2 extent = p.motion.amplitude.cwiseAbs() * reach;
+  for (const Vec2& v : p.vertices) {
+    for (const Vec2& corner : {Vec2(v - extent), Vec2(v + extent)})
+      if (!tank.contains(corner, 1e-12))
+        wall.fail(shape == "rectangle" ? "corner" : "vertices",
+                  "the wall reaches " + fmt(corner) + ", outside the tank [0, " +
+                      std::to_string(tank.length) + "] x [0, " + std::to_string(tank.height) + "]");
+  }
+  return p;
+}
+
+}  // namespace
+
+CouplingParams CouplingParams::read(const ConfigNode& section, const Tank& tank) {
+  CouplingParams p;
+  p.active_set_max_iterations = section.integer("active_set_max_iterations", 20, 1, 1000);
+  p.tunnelling_fraction = section.number("tunnelling_fraction", 0.25, Range::left_open(0.0, 1.0));
+  p.energy_budget = section.boolean("energy_budget", true);
+  if (auto walls = section.optional_child("rigid_walls")) {
+    for (const ConfigNode& w : walls->elements()) {
+      p.rigid_walls.push_back(read_wall(w, tank));
+      for (std::size_t k = 0; k + 1 < p.rigid_walls.size(); ++k)
+        if (p.rigid_walls[k].name == p.rigid_walls.back().name)
+          w.fail("name", "two rigid walls have the same name");
+    }
+  }
+  return p;
+}
+
+}  // namespace seiche::coupling
