@@ -1,0 +1,335 @@
+#!/usr/bin/python3
+"""PNG figures from seiche run files (run.h5), from the HDF5 alone.
+
+Run with Debian's interpreter (python3-matplotlib, python3-h5py):
+
+    /usr/bin/python3 tools/plot.py RUN.h5 [RUN2.h5 ...] [--output DIR]
+        [--labels A B ...] [--snapshots auto|none|T1,T2,...] [--t-max T]
+
+One file: excitation.png (table acceleration, velocity, displacement),
+kinetic_energy.png, tip_displacement.png (x and y), water_level.png (every
+water_level_* series) and snapshots.png (particles coloured by pressure, the
+plate by von Mises stress, at the first five peaks of the tip displacement, or
+at the given times). Several files: the same time-series figures with every
+run overlaid (wet against dry, plate against no plate), named compare_*.png,
+and one snapshots_<label>.png per run. Only the series present are plotted;
+axis labels take their units from the datasets' `units` attributes. The
+layout read is the one docs/output.md describes.
+"""
+
+import argparse
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import h5py  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import PolyCollection  # noqa: E402
+
+# Figure name -> panels; each panel lists the series drawn on it and its y label.
+FIGURES = [
+    ("excitation", "Shake-table motion", [
+        (["table_acceleration"], "table acceleration"),
+        (["table_velocity"], "table velocity"),
+        (["table_displacement"], "table displacement"),
+    ]),
+    ("kinetic_energy", "Kinetic energy per mass", [
+        (["kinetic_energy_per_mass_solid", "kinetic_energy_per_mass_fluid",
+          "kinetic_energy_per_mass"], "kinetic energy per mass"),
+    ]),
+    ("tip_displacement", "Plate tip displacement (relative to the tank)", [
+        (["tip_displacement_x"], "tip displacement x"),
+        (["tip_displacement_y"], "tip displacement y"),
+    ]),
+]
+WATER_LEVEL_PREFIX = "water_level_"
+N_AUTO_SNAPSHOTS = 5
+
+
+def text(value):
+    """HDF5 string attributes come back as bytes or str depending on how they were written."""
+    if isinstance(value, bytes):
+        return value.decode("utf-8", "replace")
+    if isinstance(value, np.ndarray) and value.shape == ():
+        return text(value[()])
+    return str(value)
+
+
+class Run:
+    """The time series, meta data and snapshot index of one run.h5."""
+
+    def __init__(self, path, label=None):
+        self.path = path
+        self.series = {}
+        self.units = {}
+        self.snapshots = {}  # kind -> list of (time, group path)
+        with h5py.File(path, "r") as f:
+            meta = f["/meta"].attrs if "/meta" in f else {}
+            self.status = text(meta["status"]) if "status" in meta else "unknown"
+            self.scene_name = self._scene_name(text(meta["scene"])) if "scene" in meta else None
+            if "/timeseries/time" not in f:
+                raise SystemExit(f"{path}: no /timeseries/time dataset (not a seiche run file?)")
+            ts = f["/timeseries"]
+            self.time = ts["time"][:]
+            for name, ds in ts.items():
+                if name == "time" or not isinstance(ds, h5py.Dataset) or ds.ndim != 1:
+                    continue
+                values = ds[:]
+                n = min(len(values), len(self.time))  # a killed run may leave one ragged row
+                self.series[name] = values[:n]
+                self.units[name] = text(ds.attrs["units"]) if "units" in ds.attrs else ""
+            if "/fields" in f:
+                for kind, group in f["/fields"].items():
+                    entries = []
+                    for key, snap in group.items():
+                        if isinstance(snap, h5py.Group) and "time" in snap.attrs:
+                            entries.append((float(snap.attrs["time"]), f"/fields/{kind}/{key}"))
+                    if entries:
+                        self.snapshots[kind] = sorted(entries)
+        self.label = label or self.scene_name or self._folder_label(path)
+
+    @staticmethod
+    def _scene_name(scene_yaml):
+        for line in scene_yaml.splitlines():
+            if line.startswith("name:"):
+                return line.split(":", 1)[1].strip().strip("'\"") or None
+        return None
+
+    @staticmethod
+    def _folder_label(path):
+        folder = os.path.basename(os.path.dirname(os.path.abspath(path)))
+        base = os.path.splitext(os.path.basename(path))[0]
+        return folder if base == "run" and folder else base
+
+    def get(self, name):
+        """(time, values) of a series, or None when the run did not write it."""
+        if name not in self.series:
+            return None
+        values = self.series[name]
+        return self.time[: len(values)], values
+
+
+def axis_label(what, units):
+    return f"{what} ({units})" if units and units != "1" else what
+
+
+def water_level_panels(runs):
+    names = sorted({n for r in runs for n in r.series if n.startswith(WATER_LEVEL_PREFIX)})
+    # Left and right first, in that order, then any other gauges.
+    order = {"water_level_left": 0, "water_level_right": 1}
+    names.sort(key=lambda n: (order.get(n, 2), n))
+    return [([n], "water level " + n[len(WATER_LEVEL_PREFIX):]) for n in names]
+
+
+def plot_time_series(runs, out_dir, prefix, t_max):
+    """Every standard figure for which some run has data; returns the files written."""
+    written = []
+    figures = list(FIGURES) + [("water_level", "Water level at the walls (above the floor)",
+                                water_level_panels(runs))]
+    for fig_name, title, panels in figures:
+        present = [(names, what) for names, what in panels if any(r.get(n) is not None for r in runs for n in names)]
+        if not present:
+            continue
+        fig, axes = plt.subplots(len(present), 1, sharex=True, squeeze=False,
+                                 figsize=(8.0, 2.4 * len(present) + 0.8))
+        for ax, (names, what) in zip(axes[:, 0], present):
+            curves = []  # (label, t, y, units)
+            for run in runs:
+                for name in names:
+                    data = run.get(name)
+                    if data is None:
+                        continue
+                    t, y = data
+                    if t_max is not None:
+                        keep = t <= t_max
+                        t, y = t[keep], y[keep]
+                    parts = [run.label] if len(runs) > 1 else []
+                    if sum(1 for n in names if run.get(n) is not None) > 1:
+                        parts.append(name)
+                    curves.append((", ".join(parts) or None, t, y, run.units.get(name, "")))
+            units = next((c[3] for c in curves if c[3]), "")
+            # A run ten times smaller than the largest (dry against wet: about
+            # 1/30) would be a flat line: it goes on a right-hand axis of its own.
+            amp = [float(np.max(np.abs(c[2] - c[2][0]))) if len(c[2]) else 0.0 for c in curves]
+            small = [len(runs) > 1 and a < 0.1 * max(amp) for a in amp]
+            twin = ax.twinx() if any(small) else None
+            for k, (label, t, y, _) in enumerate(curves):
+                color = f"C{k}"
+                if small[k]:
+                    twin.plot(t, y, lw=1.0, ls="--", color=color, label=f"{label} (right axis)")
+                else:
+                    ax.plot(t, y, lw=1.0, color=color, label=label)
+            ax.set_ylabel(axis_label(what, units))
+            ax.grid(True, alpha=0.3)
+            handles, labels_ = ax.get_legend_handles_labels()
+            if twin is not None:
+                twin.set_ylabel(axis_label(what, units) + ", dashed")
+                h2, l2 = twin.get_legend_handles_labels()
+                handles, labels_ = handles + h2, labels_ + l2
+            if labels_:
+                ax.legend(handles, labels_, fontsize=8, loc="best")
+        axes[-1, 0].set_xlabel("time (s)")
+        labels = ", ".join(r.label for r in runs)
+        status = [r.status for r in runs if r.status not in ("completed", "unknown")]
+        fig.suptitle(f"{title}: {labels}" + (f" [{'; '.join(status)}]" if status else ""), fontsize=10)
+        fig.tight_layout()
+        path = os.path.join(out_dir, prefix + fig_name + ".png")
+        fig.savefig(path, dpi=130)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def local_maxima(t, y, n, min_fraction=0.1):
+    """Times of the first n local maxima of y whose prominence over the
+    surrounding minima is at least min_fraction of max(y) (ripple ignored)."""
+    if len(y) < 3 or np.max(y) <= 0.0:
+        return []
+    threshold = min_fraction * np.max(y)
+    times = []
+    i_min = 0
+    candidate = None
+    for i in range(1, len(y) - 1):
+        if candidate is None:
+            if y[i] - y[i_min] >= threshold and y[i] >= y[i - 1] and y[i] > y[i + 1]:
+                candidate = i
+            elif y[i] < y[i_min]:
+                i_min = i
+        else:
+            if y[i] > y[candidate]:
+                candidate = i
+            elif y[candidate] - y[i] >= threshold:  # came down far enough: a real peak
+                times.append(float(t[candidate]))
+                if len(times) == n:
+                    break
+                candidate, i_min = None, i
+    return times
+
+
+def snapshot_times(run, request):
+    if request == "none" or not run.snapshots:
+        return []
+    if request != "auto":
+        return [float(v) for v in request.split(",") if v.strip()]
+    tip = run.get("tip_displacement_x")
+    if tip is not None:
+        times = local_maxima(tip[0], np.abs(tip[1]), N_AUTO_SNAPSHOTS)
+        if times:
+            return times
+    # No plate (or no peaks yet): spread over the run.
+    all_t = sorted({t for entries in run.snapshots.values() for t, _ in entries})
+    pick = np.linspace(0, len(all_t) - 1, min(N_AUTO_SNAPSHOTS, len(all_t))).round().astype(int)
+    return [all_t[i] for i in pick]
+
+
+def nearest(entries, t):
+    return min(entries, key=lambda e: abs(e[0] - t))
+
+
+def field_values(group, names):
+    for name in names:
+        if name in group:
+            data = group[name][:]
+            return name, (data[:, 0] if data.ndim == 2 else data), text(group[name].attrs.get("units", ""))
+    return None, None, ""
+
+
+def plot_snapshots(run, times, out_dir, name):
+    """One panel per time: particles coloured by pressure, meshes by von Mises stress."""
+    if not times:
+        return []
+    with h5py.File(run.path, "r") as f:
+        frames = []
+        p_range, s_range = [np.inf, -np.inf], [np.inf, -np.inf]
+        for t in times:
+            frame = []
+            for kind, entries in run.snapshots.items():
+                t_snap, path = nearest(entries, t)
+                g = f[path]
+                pts = g["points"][:]
+                quads = g["quads"][:] if "quads" in g else None
+                if quads is None:
+                    field, values, units = field_values(g, ["pressure"])
+                    rng = p_range
+                else:
+                    field, values, units = field_values(g, ["von_mises_stress"])
+                    rng = s_range
+                if values is not None and len(values):
+                    rng[0], rng[1] = min(rng[0], values.min()), max(rng[1], values.max())
+                frame.append((kind, t_snap, pts, quads, field, values, units))
+            frames.append((t, frame))
+    fig, axes = plt.subplots(len(frames), 1, squeeze=False, figsize=(8.0, 2.3 * len(frames) + 0.6))
+    mappables = {}
+    for ax, (t, frame) in zip(axes[:, 0], frames):
+        shown = []
+        for kind, t_snap, pts, quads, field, values, units in frame:
+            if quads is None:
+                sc = ax.scatter(pts[:, 0], pts[:, 1], s=1.5, c=values if values is not None else "tab:blue",
+                                cmap="viridis", vmin=p_range[0] if values is not None else None,
+                                vmax=p_range[1] if values is not None else None, linewidths=0)
+                if values is not None:
+                    mappables.setdefault("particles", (sc, axis_label(field, units)))
+            else:
+                polys = pts[quads]
+                pc = PolyCollection(polys, array=values, cmap="inferno", edgecolors="k", linewidths=0.1)
+                if values is not None:
+                    pc.set_clim(*s_range)
+                    mappables.setdefault("plate", (pc, axis_label(f"{kind} {field}", units)))
+                ax.add_collection(pc)
+            shown.append(f"{kind} {t_snap:.3f} s")
+        ax.set_aspect("equal")
+        ax.autoscale_view()
+        ax.set_ylabel("y (m)")
+        ax.set_title(f"t = {t:.3f} s ({', '.join(shown)})", fontsize=8)
+    axes[-1, 0].set_xlabel("x (m)")
+    for mappable, label in mappables.values():
+        fig.colorbar(mappable, ax=axes[:, 0].tolist(), label=label, shrink=0.6, fraction=0.04, pad=0.02)
+    fig.suptitle(f"Snapshots: {run.label}", fontsize=10)
+    path = os.path.join(out_dir, name)
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return [path]
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("runs", nargs="+", help="run.h5 files")
+    parser.add_argument("--output", "-o", help="folder for the PNGs (default: the first run's folder)")
+    parser.add_argument("--labels", nargs="+", help="legend labels, one per run (default: scene name)")
+    parser.add_argument("--snapshots", default="auto",
+                        help="'auto' (first five peaks of |tip displacement x|), 'none', or times T1,T2,...")
+    parser.add_argument("--t-max", type=float, help="plot the time series up to this time (s)")
+    args = parser.parse_args(argv)
+
+    if args.labels and len(args.labels) != len(args.runs):
+        parser.error(f"--labels: {len(args.labels)} labels for {len(args.runs)} runs")
+    for path in args.runs:
+        if not os.path.isfile(path):
+            parser.error(f"{path}: no such file")
+    runs = [Run(p, args.labels[i] if args.labels else None) for i, p in enumerate(args.runs)]
+    seen = {}
+    for r in runs:  # distinct legend labels
+        seen[r.label] = seen.get(r.label, 0) + 1
+        if seen[r.label] > 1:
+            r.label = f"{r.label} ({seen[r.label]})"
+    out_dir = args.output or os.path.dirname(os.path.abspath(args.runs[0]))
+    os.makedirs(out_dir, exist_ok=True)
+
+    several = len(runs) > 1
+    written = plot_time_series(runs, out_dir, "compare_" if several else "", args.t_max)
+    for r in runs:
+        name = f"snapshots_{r.label}.png".replace(" ", "_").replace("/", "_") if several else "snapshots.png"
+        written += plot_snapshots(r, snapshot_times(r, args.snapshots), out_dir, name)
+    if not written:
+        print("nothing to plot: the run files hold no known time series or snapshots", file=sys.stderr)
+        return 1
+    for path in written:
+        print(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
