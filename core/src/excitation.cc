@@ -592,7 +592,9 @@ std::shared_ptr<const Excitation> make_sampled(const ConfigNode& s, const std::s
     const std::string baseline = s.choice("baseline", {"none", "polynomial"}, "polynomial");
     if (baseline == "polynomial") {
       const int order = s.integer("baseline_order", 3, 2, 8);
-      const bool rest = s.choice("baseline_end", {"free", "rest"}, "free") == "rest";
+      // Ending at rest where the table started is what a shake table must do,
+      // so it is the default whenever the order allows the two constraints.
+      const bool rest = s.choice("baseline_end", {"free", "rest"}, order >= 3 ? "rest" : "free") == "rest";
       if (rest && order < 3) s.fail("baseline_order", "baseline_end: rest needs baseline_order >= 3");
       accel = baseline_correct(time, accel, order, rest);
       note << "baseline: polynomial displacement of degree " << order << " removed"

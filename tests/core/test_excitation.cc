@@ -320,15 +320,28 @@ TEST(Record, ScaledToPgaWithBaselineAndConsistent) {
 TEST(Record, BaselineChoicesOnElCentro) {
   const std::string base = "excitation: {type: record, file: elcentro_1940_ns_peknold.at2, scale_to_pga: 1.57, ";
   const auto none = build(base + "baseline: none}\n", elcentro_dir());
-  const auto poly = build(base + "baseline: polynomial, baseline_order: 3}\n", elcentro_dir());
+  const auto free = build(base + "baseline: polynomial, baseline_order: 3, baseline_end: free}\n", elcentro_dir());
   const auto rest = build(base + "baseline: polynomial, baseline_order: 5, baseline_end: rest}\n", elcentro_dir());
+  const auto dflt = build(base + "}\n", elcentro_dir());  // polynomial, order 3, ends at rest
   const double t_end = 1558 * 0.02;
-  // The raw double integral of the unfiltered record drifts; the fitted
-  // polynomial takes most of it out, the constrained fit all of it at the end.
-  EXPECT_GT(std::abs(none->displacement(t_end)), 3.0 * std::abs(poly->displacement(t_end)));
-  EXPECT_NEAR(rest->velocity(t_end), 0.0, 1e-10);
-  EXPECT_NEAR(rest->displacement(t_end), 0.0, 1e-10);
-  EXPECT_NEAR(rest->displacement(t_end + 5.0), 0.0, 1e-9);
+  // The raw double integral ends 12 mm off and keeps moving after the record
+  // (measured: -12.3 mm); the free cubic fit leaves less offset but a final
+  // velocity; the constrained fits end at rest where they started.
+  EXPECT_NEAR(none->displacement(t_end), -0.0123, 5e-4);
+  EXPECT_LT(std::abs(free->displacement(t_end)), 0.2 * std::abs(none->displacement(t_end)));
+  EXPECT_GT(std::abs(free->velocity(t_end)), 1e-3);
+  for (const auto* e : {rest.get(), dflt.get()}) {
+    EXPECT_NEAR(e->velocity(t_end), 0.0, 1e-10) << e->describe();
+    EXPECT_NEAR(e->displacement(t_end), 0.0, 1e-10) << e->describe();
+    EXPECT_NEAR(e->displacement(t_end + 5.0), 0.0, 1e-9) << e->describe();
+  }
+  // The correction leaves the strong-motion part alone: peak ground
+  // displacement 107 mm at 2.6 s for the record scaled to 1.57 m/s^2 (Chopra's
+  // 0.213 m for the unscaled record, times 1.57 / 3.127, is 0.107 m).
+  double pgd = 0.0;
+  for (double t = 0.0; t < t_end; t += 0.005) pgd = std::max(pgd, std::abs(dflt->displacement(t)));
+  EXPECT_NEAR(pgd, 0.107, 0.002);
+  EXPECT_NEAR(std::abs(none->displacement(2.6)), std::abs(dflt->displacement(2.6)), 0.002);
 }
 
 TEST(Record, WindowDelayAndResampling) {
@@ -447,6 +460,7 @@ TEST(ExcitationConfig, RejectsBadKeysAndValues) {
   EXPECT_NE(build_error(rec + "end: 40}\n", elcentro_dir()).find("out of range"), std::string::npos);
   EXPECT_NE(build_error(rec + "baseline_order: 2, baseline_end: rest}\n", elcentro_dir()).find("baseline_order"),
             std::string::npos);
+  EXPECT_EQ(build_error(rec + "baseline_order: 2}\n", elcentro_dir()), "");  // defaults to a free end
   EXPECT_NE(build_error(rec + "smoothing: 0.1}\n", elcentro_dir()).find("smoothing"), std::string::npos);
   EXPECT_EQ(build_error("excitation: {type: pulse_c, amplitude: 1.57, period: 0.6, n: 2, start: 0.1}\n"), "");
 }
