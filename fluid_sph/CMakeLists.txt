@@ -1,0 +1,16 @@
+# fluid_sph: weakly-compressible SPH (no deal.II)
+add_library(seiche_fluid STATIC
+  src/cell_grid.cc
+  src/fluid_model.cc
+  src/diagnostics.cc
+  src/coupling_adapter.cc
+  src/params.cc)
+target_include_directories(seiche_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(seiche_fluid PUBLIC seiche_core OpenMP::OpenMP_CXX)
+if(TARGET seiche_coupler)
+  target_link_libraries(seiche_fluid PUBLIC seiche_coupler)
+else()
+  # coupler/ is configured after fluid_sph/; its interface header has no library code.
+  target_include_directories(seiche_fluid PUBLIC ${PROJECT_SOURCE_DIR}/coupler/include)
+endif()
+target_compile_options(seiche_fluid PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -1,0 +1,164 @@
+// Weakly-compressible SPH water in a rigid rectangular tank (seed paper
+// section 2.2, with the corrections of PHYSICS.md section 3):
+//   continuity  d rho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij   [+ delta-SPH]
+//   momentum    d v_i/dt   = - sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij
+//                            + b(t) + f_ext,i / m_i                 [or laminar viscosity]
+//   XSPH        d r_i/dt   = v_i + eps sum_j (m_j / rho_bar_ij) (v_j - v_i) W_ij
+//   Tait EOS, cubic spline kernel (support 2h), Monaghan artificial viscosity,
+//   kick-drift-kick leap-frog, free-slip tank walls by mirror particles.
+// The tank is the frame: b(t) = g - a_table(t) e_x (PHYSICS.md section 1).
+//
+// 2D, per metre of width: masses are kg/m, forces N/m, energies J/m.
+// Particle indices are stable between begin_step() and end_step(); every
+// `reorder_every` steps begin_step() first reorders particles by cell for
+// memory locality (ids() maps the current index to the original one).
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seiche/core/model.h"
+#include "seiche/core/scene.h"
+#include "seiche/coupler/interfaces.h"
+#include "seiche/fluid/cell_grid.h"
+#include "seiche/fluid/eos.h"
+#include "seiche/fluid/kernel.h"
+#include "seiche/fluid/params.h"
+
+namespace seiche::fluid {
+
+/// Time-step limits of the current state (s).
+struct StepLimits {
+  double cfl = 0.0;      ///< cfl * h / (c_max + max_ij |mu_ij|) (acoustic/viscous, Monaghan 1992)
+  double force = 0.0;    ///< cfl * sqrt(h / max |a_i|)
+  double viscous = 0.0;  ///< cfl * h^2 / nu (laminar model only; +inf otherwise)
+  double min() const;
+};
+
+class FluidModel final : public seiche::Model, public seiche::coupling::ParticleSystem {
+ public:
+  /// Generates the particles of params.water on a lattice of spacing dx,
+  /// leaving out sites inside a structure polygon (closed, counter-clockwise,
+  /// m) or closer than dx/2 to it, with hydrostatic initial density.
+  FluidModel(const FluidParams& params, const SceneCommon& common,
+             const std::vector<std::vector<Vec2>>& structures = {});
+
+  // --- seiche::Model: a standalone run; step() = begin_step() + end_step() ---
+  double stable_dt() const override;
+  void step(double t, double dt) override;
+  void record(TimeSeriesSink& out) const override;
+  std::vector<Snapshot> snapshots() const override;
+  void describe(std::ostream& os) const override;
+  void finish(MetaSink& meta, const std::vector<double>& time,
+              const std::vector<std::pair<std::string, std::vector<double>>>& series) const override;
+
+  // --- seiche::coupling::ParticleSystem (fluid_sph/src/coupling_adapter.cc) ---
+  std::size_t n_particles() const override { return pos_.size(); }
+  const std::vector<Vec2>& positions_old() const override { return pos_old_; }
+  const std::vector<Vec2>& positions() const override { return pos_; }
+  /// Between begin_step and end_step: the half-step velocity used by the drift.
+  const std::vector<Vec2>& velocities() const override { return vel_; }
+  const std::vector<double>& masses() const override { return mass_; }
+  void begin_step(double t, double dt) override;
+  void correct(std::size_t i, const Vec2& dx, const Vec2& dv) override;
+  /// The force f (N/m) enters the final half kick of this step: dv = dt/2 f / m.
+  void add_force(std::size_t i, const Vec2& f) override;
+  /// Barriers apply from the next force pass (end_step); set before the first
+  /// step they also redo the initial rates.
+  void set_barriers(const std::vector<seiche::coupling::Barrier>& barriers) override;
+  void end_step(double t, double dt) override;
+
+  // --- state and diagnostics ---
+  const FluidParams& params() const { return params_; }
+  const CubicSpline2D& kernel() const { return kernel_; }
+  const TaitEos& eos() const { return eos_; }
+  double h() const { return kernel_.h; }
+  double c0() const { return eos_.c0; }
+  double time() const { return time_; }
+  std::int64_t n_steps() const { return n_steps_; }
+  int n_threads() const { return n_threads_; }
+  const std::vector<double>& densities() const { return rho_; }
+  const std::vector<Vec2>& accelerations() const { return acc_; }
+  const std::vector<int>& ids() const { return ids_; }
+  std::size_t n_excluded_sites() const { return n_excluded_sites_; }
+  std::size_t n_ghosts() const { return n_all_ - pos_.size(); }
+  StepLimits step_limits() const;
+  double total_mass() const;
+  double kinetic_energy() const;           ///< sum 1/2 m v^2 (J/m)
+  double potential_energy() const;         ///< sum -m g . x (J/m), gravity only, floor = 0
+  double internal_energy() const;          ///< sum m e(rho) (J/m), Tait elastic energy
+  double mechanical_energy() const { return kinetic_energy() + potential_energy() + internal_energy(); }
+  /// Free-surface height (m above the floor) on the vertical line at x (see docs/fluid.md).
+  double water_level(double x) const;
+  /// Pressure (Pa) at a point by a first-order moving-least-squares fit of the
+  /// particle pressures within 2h (exact for a linear field, e.g. hydrostatic).
+  double probe_pressure(const Vec2& p) const;
+  /// Number of pair interactions (r < 2h, ghosts included) of the last force pass.
+  std::int64_t n_pair_interactions() const;
+  /// Seconds spent in neighbour search (ghosts, binning, packing) and in the
+  /// force loop since construction (for the benchmark).
+  double search_seconds() const { return t_search_; }
+  double force_seconds() const { return t_force_; }
+  /// Bytes held per particle by the solver's arrays (for the benchmark).
+  double bytes_per_particle() const;
+  /// Interacting partners of particle i (real indices; ghosts map to their source,
+  /// barred pairs left out) at the current positions; for tests.
+  std::vector<int> interacting_partners(std::size_t i) const;
+
+ private:
+  void generate_particles(const std::vector<std::vector<Vec2>>& structures);
+  void compute_rates(double t);  // neighbour search + force pass at pos_, vel_, rho_eval_
+  void build_neighbour_data(const std::vector<double>& rho_for_pressure);
+  template <bool kBarriers, int kVisc>
+  void force_loop();
+  void shepard_filter();
+  void reorder_by_cell();
+  void check_positions(double t) const;
+  void check_state(double t) const;
+  bool pair_barred(double xi, double yi, double xj, double yj, int cell) const;
+  [[noreturn]] void fail_particle(std::size_t i, const std::string& what, double t) const;
+
+  FluidParams params_;
+  Tank tank_;
+  BodyForce body_;
+  CubicSpline2D kernel_;
+  TaitEos eos_;
+  int n_threads_ = 1;
+  double time_ = 0.0;
+  std::int64_t n_steps_ = 0;
+  bool in_step_ = false;
+  double step_dt_ = 0.0;
+  std::size_t n_excluded_sites_ = 0;
+
+  // Real particles.
+  std::vector<Vec2> pos_, pos_old_, vel_, acc_, xsph_, ext_force_;
+  std::vector<double> mass_, rho_, rho_eval_, drho_, max_mu_;
+  std::vector<int> ids_;
+
+  // Real + mirror particles, packed in cell order for the force loop.
+  CellGrid grid_;
+  std::size_t n_all_ = 0;
+  std::vector<double> all_x_, all_y_, all_vx_, all_vy_, all_rho_;
+  std::vector<int> all_src_;
+  std::vector<double> s_x_, s_y_, s_vx_, s_vy_, s_rho_, s_m_, s_prho2_, s_c_;
+  std::vector<int> s_src_;
+  std::vector<char> s_real_;
+
+  // Barriers: segments, and per cell the barriers touching its 3 x 3 block (CSR).
+  std::vector<seiche::coupling::Barrier> barriers_;
+  std::vector<int> block_barrier_start_, block_barrier_list_;
+  bool any_barrier_ = false;
+
+  double t_search_ = 0.0, t_force_ = 0.0;
+};
+
+/// Builds the fluid of a scene from its `fluid:` section. `structures` are
+/// closed counter-clockwise polygons (plates, rigid walls) water must not fill.
+/// A fixed `common.dt` above the fluid's stable limit is rejected (InputError).
+std::shared_ptr<FluidModel> build_fluid(const seiche::ConfigNode& fluid_section, const seiche::SceneCommon& common,
+                                        const std::vector<std::vector<Vec2>>& structures = {});
+
+}  // namespace seiche::fluid

@@ -1,0 +1,69 @@
+// Parameters of the WCSPH fluid, one struct per concern, read from the
+// scene's `fluid:` section by read_fluid_params() (every key, unit, range and
+// default is listed in docs/fluid.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "seiche/core/types.h"
+
+namespace seiche {
+class ConfigNode;
+struct SceneCommon;
+}  // namespace seiche
+
+namespace seiche::fluid {
+
+/// Viscous term. `artificial`: Monaghan (1992) Pi_ij (seed paper Eq. 10-11);
+/// `laminar`: Morris/Lo-Shao laminar viscosity with kinematic viscosity nu.
+struct ViscosityParams {
+  enum class Model { artificial, laminar };
+  Model model = Model::artificial;
+  double alpha = 1.0;    ///< linear coefficient (1), paper: 1
+  double beta = 0.2;     ///< quadratic coefficient (1), paper: 0.2
+  double eta2 = 0.001;   ///< eta^2 / h^2 (1), paper: 0.001
+  double nu = 1.0e-6;    ///< kinematic viscosity for `laminar` (m^2/s)
+};
+
+/// One rectangle of water [lo, hi] (m, tank frame).
+struct WaterBox {
+  Vec2 lo{0.0, 0.0};
+  Vec2 hi{0.0, 0.0};
+};
+
+/// A named point where something is measured (m).
+struct NamedPoint {
+  std::string name;
+  Vec2 point{0.0, 0.0};
+};
+
+struct FluidParams {
+  double density = 1000.0;        ///< rho0 (kg/m^3)
+  double dx = 0.0015;             ///< initial particle spacing (m)
+  double smoothing_ratio = 1.33;  ///< h / dx (1)
+  double sound_speed = 0.0;       ///< c0 (m/s); 0 = auto: 10 sqrt(|g| H_max)
+  double sound_speed_factor = 10.0;  ///< factor of the auto rule (1)
+  double gamma = 7.0;             ///< Tait exponent (1)
+  ViscosityParams viscosity;
+  double xsph = 0.005;            ///< XSPH epsilon (1), paper: 0.005
+  double cfl = 0.2;               ///< CFL number of the time-step limits (1)
+  double delta = 0.0;             ///< delta-SPH density diffusion coefficient (1); 0 = off
+  int shepard_every = 0;          ///< Shepard density re-initialisation every n steps; 0 = off
+  int reorder_every = 100;        ///< reorder particles by cell every n steps; 0 = never
+  std::vector<WaterBox> water;    ///< initial water rectangles
+  int perturbation_mode = 0;      ///< sloshing mode n of the initial surface cos(n pi x / L); 0 = none
+  double perturbation_amplitude = 0.0;  ///< its amplitude (m)
+  std::vector<NamedPoint> gauges{{"left", {0.0, 0.0}}, {"right", {0.30, 0.0}}};  ///< x of level gauges (y unused)
+  std::vector<NamedPoint> probes;       ///< pressure probes (m)
+  double density_min_ratio = 0.5;  ///< rho/rho0 below this is a RunError (1)
+  double density_max_ratio = 1.5;  ///< rho/rho0 above this is a RunError (1)
+  int threads = 0;                 ///< OpenMP threads; 0 = all
+};
+
+/// Reads and validates the `fluid:` section (InputError with YAML path and line).
+/// `structures` are closed counter-clockwise polygons that water must not fill.
+FluidParams read_fluid_params(const ConfigNode& section, const SceneCommon& common,
+                              const std::vector<std::vector<Vec2>>& structures = {});
+
+}  // namespace seiche::fluid

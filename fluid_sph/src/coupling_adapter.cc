@@ -1,0 +1,61 @@
+// The coupler's side of FluidModel: barriers that no kernel pair may cross.
+// (Stepping hooks begin_step / correct / add_force / end_step live in
+// fluid_model.cc next to the integrator they are part of.)
+#include <algorithm>
+#include <cmath>
+
+#include "seiche/fluid/fluid_model.h"
+
+namespace seiche::fluid {
+
+void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barriers) {
+  barriers_.clear();
+  const double sup = kernel_.support();
+  const double L = tank_.length, H = tank_.height;
+  // A mirror particle stands for its source on the other side of a wall, so
+  // a barrier near a wall gets its mirror image too: otherwise a pair between
+  // a particle and the mirror image of a particle on the other side of a plate
+  // clamped to the floor would leak pressure under the plate's base.
+  for (const auto& b : barriers) {
+    const double xmin = std::min(b.a.x(), b.b.x()), xmax = std::max(b.a.x(), b.b.x());
+    const double ymin = std::min(b.a.y(), b.b.y()), ymax = std::max(b.a.y(), b.b.y());
+    double sx[3] = {1.0, 0.0, 0.0}, ox[3] = {0.0, 0.0, 0.0};
+    double sy[3] = {1.0, 0.0, 0.0}, oy[3] = {0.0, 0.0, 0.0};
+    int nxm = 1, nym = 1;
+    if (xmin < sup) sx[nxm] = -1.0, ox[nxm++] = 0.0;
+    if (xmax > L - sup) sx[nxm] = -1.0, ox[nxm++] = 2.0 * L;
+    if (ymin < sup) sy[nym] = -1.0, oy[nym++] = 0.0;
+    if (ymax > H - sup) sy[nym] = -1.0, oy[nym++] = 2.0 * H;
+    for (int i = 0; i < nxm; ++i)
+      for (int j = 0; j < nym; ++j) {
+        auto map = [&](const Vec2& p) { return Vec2(ox[i] + sx[i] * p.x(), oy[j] + sy[j] * p.y()); };
+        barriers_.push_back({map(b.a), map(b.b)});
+      }
+  }
+
+  // Per cell, the barriers whose bounding box touches the cell's 3 x 3 block
+  // (CSR). Only particles in cells with a non-empty list pay for the pair
+  // test; the bounding box is conservative, the exact test is per pair.
+  const int nx = grid_.nx(), ny = grid_.ny(), nc = grid_.n_cells();
+  std::vector<int> count(static_cast<std::size_t>(nc) + 1, 0);
+  auto for_block_cells = [&](const seiche::coupling::Barrier& b, auto&& f) {
+    const int x0 = std::max(0, grid_.cell_x(std::min(b.a.x(), b.b.x())) - 1);
+    const int x1 = std::min(nx - 1, grid_.cell_x(std::max(b.a.x(), b.b.x())) + 1);
+    const int y0 = std::max(0, grid_.cell_y(std::min(b.a.y(), b.b.y())) - 1);
+    const int y1 = std::min(ny - 1, grid_.cell_y(std::max(b.a.y(), b.b.y())) + 1);
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx) f(cy * nx + cx);
+  };
+  for (const auto& b : barriers_) for_block_cells(b, [&](int c) { ++count[c + 1]; });
+  for (int c = 0; c < nc; ++c) count[c + 1] += count[c];
+  block_barrier_start_ = count;
+  block_barrier_list_.assign(static_cast<std::size_t>(count[nc]), 0);
+  for (std::size_t k = 0; k < barriers_.size(); ++k)
+    for_block_cells(barriers_[k], [&](int c) { block_barrier_list_[count[c]++] = static_cast<int>(k); });
+  any_barrier_ = !barriers_.empty();
+  // Barriers act from the next force pass; before the first step that pass
+  // is the initial one, which is redone so the first kick respects them too.
+  if (n_steps_ == 0 && !in_step_) compute_rates(time_);
+}
+
+}  // namespace seiche::fluid

@@ -1,0 +1,264 @@
+// Measurements of the fluid state: gauges, probes, energies, output and the
+// derived sloshing frequency.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <ostream>
+
+#include "seiche/core/analysis.h"
+#include "seiche/fluid/fluid_model.h"
+
+namespace seiche::fluid {
+
+double FluidModel::total_mass() const {
+  // Summed in the order of the original ids, so reordering by cell leaves
+  // the sum bitwise unchanged (mass is conserved exactly).
+  std::vector<double> by_id(mass_.size());
+  for (std::size_t i = 0; i < mass_.size(); ++i) by_id[ids_[i]] = mass_[i];
+  double m = 0.0;
+  for (double v : by_id) m += v;
+  return m;
+}
+
+double FluidModel::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < pos_.size(); ++i) e += 0.5 * mass_[i] * vel_[i].squaredNorm();
+  return e;
+}
+
+double FluidModel::potential_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < pos_.size(); ++i) e -= mass_[i] * body_.gravity.dot(pos_[i]);
+  return e;
+}
+
+double FluidModel::internal_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < pos_.size(); ++i) e += mass_[i] * eos_.internal_energy(rho_[i]);
+  return e;
+}
+
+double FluidModel::water_level(double x) const {
+  // The level is where the kernel-summed volume fraction
+  //   c(x, y) = sum_j (m_j / rho_j) W(|(x, y) - x_j|)
+  // (about 1 inside the water and 1/2 on a flat free surface) drops to 1/2,
+  // searched downwards from the highest particle near the gauge line. Mirror
+  // particles are included, so a gauge on a wall sees a full kernel. A lone
+  // droplet gives c < 0.3 and is not mistaken for the surface.
+  if (n_all_ == 0) return 0.0;
+  const double sup = kernel_.support();
+  x = std::clamp(x, 0.0, tank_.length);
+  const int cx = grid_.cell_x(x);
+  double y_top = -std::numeric_limits<double>::infinity();
+  for (int row = grid_.ny() - 1; row >= 0 && !std::isfinite(y_top); --row) {
+    int b = 0, e = 0;
+    grid_.row_slice(cx, row, b, e);
+    for (int k = b; k < e; ++k)
+      if (s_real_[k] && std::abs(s_x_[k] - x) < sup) y_top = std::max(y_top, s_y_[k]);
+  }
+  if (!std::isfinite(y_top)) return 0.0;
+  auto colour = [&](double y) {
+    const int cy = grid_.cell_y(y);
+    double c = 0.0;
+    for (int row = std::max(0, cy - 1); row <= std::min(grid_.ny() - 1, cy + 1); ++row) {
+      int b = 0, e = 0;
+      grid_.row_slice(cx, row, b, e);
+      for (int k = b; k < e; ++k) {
+        const double dx = x - s_x_[k], dy = y - s_y_[k];
+        const double r2 = dx * dx + dy * dy;
+        if (r2 < sup * sup) c += s_m_[k] / rho_[s_src_[k]] * kernel_.value(std::sqrt(r2));
+      }
+    }
+    return c;
+  };
+  const double step = 0.25 * params_.dx;
+  double y_prev = y_top + sup;
+  double c_prev = colour(y_prev);
+  for (double y = y_prev - step; y > -step; y -= step) {
+    const double yc = std::max(y, 0.0);
+    const double c = colour(yc);
+    if (c >= 0.5) {
+      const double s = (0.5 - c_prev) / (c - c_prev);
+      return std::max(0.0, y_prev + s * (yc - y_prev));
+    }
+    y_prev = yc;
+    c_prev = c;
+  }
+  return 0.0;
+}
+
+double FluidModel::probe_pressure(const Vec2& p) const {
+  // First-order moving least squares over real particles within 2h:
+  // minimise sum_j W_j (P_j - a - g . (x_j - p))^2 and return a. A linear
+  // field (hydrostatic) is reproduced exactly, also on a wall where the
+  // kernel is cut in half; few neighbours fall back to a Shepard mean, none
+  // (a probe in air) gives 0.
+  const double sup = kernel_.support();
+  const int cx = grid_.cell_x(p.x()), cy = grid_.cell_y(p.y());
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  double wsum = 0.0, wp = 0.0;
+  int count = 0;
+  for (int row = std::max(0, cy - 1); row <= std::min(grid_.ny() - 1, cy + 1); ++row) {
+    int b = 0, e = 0;
+    grid_.row_slice(cx, row, b, e);
+    for (int k = b; k < e; ++k) {
+      if (!s_real_[k]) continue;
+      const double dx = s_x_[k] - p.x(), dy = s_y_[k] - p.y();
+      const double r = std::sqrt(dx * dx + dy * dy);
+      if (r >= sup) continue;
+      const double w = kernel_.value(r);
+      const double pj = eos_.pressure(rho_[s_src_[k]]);
+      const Eigen::Vector3d basis(1.0, dx / sup, dy / sup);
+      a += w * basis * basis.transpose();
+      rhs += w * basis * pj;
+      wsum += w;
+      wp += w * pj;
+      ++count;
+    }
+  }
+  if (count == 0 || wsum <= 0.0) return 0.0;
+  if (count >= 6) {
+    Eigen::FullPivLU<Eigen::Matrix3d> lu(a);
+    lu.setThreshold(1e-6);
+    if (lu.rank() == 3) return lu.solve(rhs)(0);
+  }
+  return wp / wsum;
+}
+
+std::int64_t FluidModel::n_pair_interactions() const {
+  // Counted on demand (the benchmark asks once), so the force loop stays lean.
+  const double sup2 = kernel_.support() * kernel_.support();
+  const std::vector<int>& cell_of = grid_.cell_index();
+  std::int64_t total = 0;
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    const int cell = cell_of[i];
+    const int cx = cell % grid_.nx(), cy = cell / grid_.nx();
+    for (int row = std::max(0, cy - 1); row <= std::min(grid_.ny() - 1, cy + 1); ++row) {
+      int b = 0, e = 0;
+      grid_.row_slice(cx, row, b, e);
+      for (int k = b; k < e; ++k) {
+        const double dx = all_x_[i] - s_x_[k], dy = all_y_[i] - s_y_[k];
+        if (dx * dx + dy * dy < sup2) ++total;
+      }
+    }
+  }
+  return total;
+}
+
+std::vector<int> FluidModel::interacting_partners(std::size_t i) const {
+  std::vector<int> out;
+  const double sup2 = kernel_.support() * kernel_.support();
+  const int cell = grid_.cell_index()[i];
+  const int cx = cell % grid_.nx(), cy = cell / grid_.nx();
+  const double xi = all_x_[i], yi = all_y_[i];
+  const bool check = any_barrier_ && block_barrier_start_[cell] != block_barrier_start_[cell + 1];
+  for (int row = std::max(0, cy - 1); row <= std::min(grid_.ny() - 1, cy + 1); ++row) {
+    int b = 0, e = 0;
+    grid_.row_slice(cx, row, b, e);
+    for (int k = b; k < e; ++k) {
+      const double dx = xi - s_x_[k], dy = yi - s_y_[k];
+      if (dx * dx + dy * dy >= sup2) continue;
+      if (s_real_[k] && static_cast<std::size_t>(s_src_[k]) == i) continue;
+      if (check && pair_barred(xi, yi, s_x_[k], s_y_[k], cell)) continue;
+      out.push_back(s_src_[k]);
+    }
+  }
+  return out;
+}
+
+double FluidModel::bytes_per_particle() const {
+  const std::size_t n = std::max<std::size_t>(1, pos_.size());
+  std::size_t bytes = 0;
+  for (const auto* v : {&pos_, &pos_old_, &vel_, &acc_, &xsph_, &ext_force_}) bytes += v->capacity() * sizeof(Vec2);
+  for (const auto* v : {&mass_, &rho_, &rho_eval_, &drho_, &max_mu_, &all_x_, &all_y_, &all_vx_, &all_vy_, &all_rho_,
+                        &s_x_, &s_y_, &s_vx_, &s_vy_, &s_rho_, &s_m_, &s_prho2_, &s_c_})
+    bytes += v->capacity() * sizeof(double);
+  for (const auto* v : {&ids_, &all_src_, &s_src_}) bytes += v->capacity() * sizeof(int);
+  bytes += s_real_.capacity();
+  bytes += (grid_.order().capacity() + grid_.cell_index().capacity()) * sizeof(int) * 2;  // + cursors
+  return static_cast<double>(bytes) / static_cast<double>(n);
+}
+
+void FluidModel::record(TimeSeriesSink& out) const {
+  for (const NamedPoint& g : params_.gauges) out.put("water_level_" + g.name, "m", water_level(g.point.x()));
+  const double m = total_mass();
+  const double ke = kinetic_energy();
+  out.put("kinetic_energy_per_mass_fluid", "J/kg", m > 0.0 ? ke / m : 0.0);
+  out.put("mechanical_energy_fluid", "J/m", ke + potential_energy() + internal_energy());
+  for (const NamedPoint& p : params_.probes) out.put("pressure_" + p.name, "Pa", probe_pressure(p.point));
+  out.put("n_particles", "1", static_cast<double>(pos_.size()));
+}
+
+std::vector<Snapshot> FluidModel::snapshots() const {
+  Snapshot s;
+  s.name = "particles";
+  const std::size_t n = pos_.size();
+  s.points.resize(n);
+  Field vel{"velocity", "m/s", 2, std::vector<double>(2 * n)};
+  Field pressure{"pressure", "Pa", 1, std::vector<double>(n)};
+  Field density{"density", "kg/m^3", 1, std::vector<double>(n)};
+  Field id{"id", "1", 1, std::vector<double>(n)};
+  for (std::size_t i = 0; i < n; ++i) {
+    s.points[i] = {pos_[i].x(), pos_[i].y()};
+    vel.data[2 * i] = vel_[i].x();
+    vel.data[2 * i + 1] = vel_[i].y();
+    pressure.data[i] = eos_.pressure(rho_[i]);
+    density.data[i] = rho_[i];
+    id.data[i] = ids_[i];
+  }
+  s.point_fields = {std::move(vel), std::move(pressure), std::move(density), std::move(id)};
+  return {std::move(s)};
+}
+
+void FluidModel::describe(std::ostream& os) const {
+  const StepLimits lim = step_limits();
+  const auto flags = os.flags();
+  os << "fluid (WCSPH)\n"
+     << "  particles            " << pos_.size() << " (" << n_excluded_sites_
+     << " lattice sites left out by structures; the paper has 13146 at dx = 1.5 mm)\n"
+     << "  mirror particles     " << n_ghosts() << "\n"
+     << std::setprecision(6)
+     << "  mass                 " << total_mass() << " kg/m\n"
+     << "  dx, h                " << params_.dx << " m, " << kernel_.h << " m (h/dx = " << params_.smoothing_ratio
+     << ")\n"
+     << "  c0                   " << eos_.c0 << " m/s" << (params_.sound_speed > 0.0 ? "" : " (auto: 10 sqrt(g H))")
+     << ", B = " << eos_.stiffness() << " Pa, gamma = " << eos_.gamma << "\n"
+     << "  viscosity            "
+     << (params_.viscosity.model == ViscosityParams::Model::laminar
+             ? "laminar, nu = " + std::to_string(params_.viscosity.nu) + " m^2/s"
+             : "artificial, alpha = " + std::to_string(params_.viscosity.alpha) +
+                   ", beta = " + std::to_string(params_.viscosity.beta))
+     << "\n"
+     << "  dt limits            CFL " << lim.cfl << " s, force " << lim.force << " s, viscous " << lim.viscous
+     << " s (cfl = " << params_.cfl << ")\n"
+     << "  threads              " << n_threads_ << "\n";
+  os.flags(flags);
+}
+
+void FluidModel::finish(MetaSink& meta, const std::vector<double>& time,
+                        const std::vector<std::pair<std::string, std::vector<double>>>& series) const {
+  meta.put("fluid_n_particles", static_cast<double>(pos_.size()), "1");
+  meta.put("fluid_n_excluded_sites", static_cast<double>(n_excluded_sites_), "1");
+  meta.put("fluid_mass", total_mass(), "kg/m");
+  meta.put("fluid_sound_speed", eos_.c0, "m/s");
+  meta.put("fluid_smoothing_length", kernel_.h, "m");
+  for (const auto& s : series) {
+    if (s.first != "water_level_left" || s.second.size() < 8 || time.size() != s.second.size()) continue;
+    // About the record's mean level: the measured first sloshing frequency
+    // and the damping of the wall-gauge oscillation.
+    const double level = analysis::mean_over_window(time, s.second, time.front(), time.back());
+    if (auto f = analysis::dominant_frequency_crossings(time, s.second, level))
+      meta.put("measured_sloshing_frequency", *f, "Hz");
+    analysis::PeakOptions opt;
+    opt.min_prominence = 0.1 * params_.dx;  // ignore particle-noise ripples
+    if (auto z = analysis::damping_ratio_log_decrement(time, s.second, level, opt)) {
+      meta.put("sloshing_damping_ratio", *z, "1");
+      meta.put("sloshing_peak_ratio_per_cycle", std::exp(-2.0 * M_PI * *z / std::sqrt(1.0 - *z * *z)), "1");
+    }
+  }
+}
+
+}  // namespace seiche::fluid

@@ -1,0 +1,540 @@
+// WCSPH solver: particle generation, neighbour search with mirror particles,
+// the force pass, kick-drift-kick stepping and the run-time checks.
+#include "seiche/fluid/fluid_model.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "seiche/core/errors.h"
+
+namespace seiche::fluid {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Closed segments [p, q] and [a, b] intersect (touching counts: a pair that
+// grazes a barrier end is treated as blocked, the safe side for leakage).
+bool segments_cross(double px, double py, double qx, double qy, const Vec2& a, const Vec2& b) {
+  const double ex = b.x() - a.x(), ey = b.y() - a.y();
+  const double d1 = ex * (py - a.y()) - ey * (px - a.x());
+  const double d2 = ex * (qy - a.y()) - ey * (qx - a.x());
+  if ((d1 > 0.0 && d2 > 0.0) || (d1 < 0.0 && d2 < 0.0)) return false;
+  const double fx = qx - px, fy = qy - py;
+  const double d3 = fx * (a.y() - py) - fy * (a.x() - px);
+  const double d4 = fx * (b.y() - py) - fy * (b.x() - px);
+  if ((d3 > 0.0 && d4 > 0.0) || (d3 < 0.0 && d4 < 0.0)) return false;
+  if (d1 == 0.0 && d2 == 0.0) {  // collinear: overlap of the projections
+    const double t0 = (px - a.x()) * ex + (py - a.y()) * ey;
+    const double t1 = (qx - a.x()) * ex + (qy - a.y()) * ey;
+    const double len2 = ex * ex + ey * ey;
+    return std::max(t0, t1) >= 0.0 && std::min(t0, t1) <= len2;
+  }
+  return true;
+}
+
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 e = b - a;
+  const double len2 = e.squaredNorm();
+  double s = len2 > 0.0 ? (p - a).dot(e) / len2 : 0.0;
+  s = std::clamp(s, 0.0, 1.0);
+  return (p - (a + s * e)).norm();
+}
+
+bool inside_polygon(const Vec2& p, const std::vector<Vec2>& poly) {
+  bool inside = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const double xc = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      if (p.x() < xc) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+std::string format_point(const Vec2& p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << p.x() << ", " << p.y() << ") m";
+  return s.str();
+}
+
+}  // namespace
+
+double StepLimits::min() const { return std::min(cfl, std::min(force, viscous)); }
+
+FluidModel::FluidModel(const FluidParams& params, const SceneCommon& common,
+                       const std::vector<std::vector<Vec2>>& structures)
+    : params_(params), tank_(common.tank), body_(common.body_force) {
+  const double h = params_.smoothing_ratio * params_.dx;
+  kernel_ = CubicSpline2D(h);
+  double c0 = params_.sound_speed;
+  if (c0 <= 0.0) {
+    // Default rule (docs/fluid.md): c0 = factor sqrt(|g| H_max), H_max the
+    // highest initial water surface, so the Mach number of gravity waves and
+    // of a dam-break front (about 2 sqrt(g H)) stays below 0.2 and density
+    // varies by about 1 %.
+    double top = 0.0;
+    for (const WaterBox& b : params_.water) top = std::max(top, b.hi.y());
+    top += std::abs(params_.perturbation_amplitude);
+    c0 = params_.sound_speed_factor * std::sqrt(body_.gravity.norm() * top);
+    SEICHE_CHECK(c0 > 0.0, "automatic sound speed needs gravity and water");
+  }
+  eos_ = TaitEos(params_.density, c0, params_.gamma);
+  n_threads_ = params_.threads > 0 ? params_.threads : omp_get_max_threads();
+
+  // Cells of the kernel support, on the tank widened by the support so that
+  // mirror particles (at most 2h outside a wall) are binned too.
+  const double sup = kernel_.support();
+  grid_ = CellGrid(Vec2(-sup, -sup), Vec2(tank_.length + sup, tank_.height + sup), sup);
+
+  generate_particles(structures);
+  rho_eval_ = rho_;
+  compute_rates(0.0);
+}
+
+void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& structures) {
+  const double dx = params_.dx;
+  const double g = std::max(0.0, -body_.gravity.y());
+  for (const WaterBox& box : params_.water) {
+    const Vec2 size = box.hi - box.lo;
+    // Whole number of lattice cells per side: the spacing is adjusted by less
+    // than half a cell so the water block has exactly the requested size.
+    const int nx = std::max(1, static_cast<int>(std::lround(size.x() / dx)));
+    const int ny = std::max(1, static_cast<int>(std::lround(size.y() / dx)));
+    const double sx = size.x() / nx, sy = size.y() / ny;
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const double x = box.lo.x() + (i + 0.5) * sx;
+        double y = box.lo.y() + (j + 0.5) * sy;
+        double top = box.hi.y();
+        double stretch = 1.0;
+        if (params_.perturbation_mode > 0) {
+          // First-order sloshing mode n: surface eta(x) = A cos(n pi x / L);
+          // the column above the box floor is stretched uniformly.
+          const double eta = params_.perturbation_amplitude *
+                             std::cos(params_.perturbation_mode * M_PI * x / tank_.length);
+          stretch = (size.y() + eta) / size.y();
+          y = box.lo.y() + (y - box.lo.y()) * stretch;
+          top = box.lo.y() + size.y() * stretch;
+        }
+        const Vec2 p(x, y);
+        bool excluded = false;
+        for (const auto& poly : structures) {
+          if (poly.size() < 3) continue;
+          if (inside_polygon(p, poly)) excluded = true;
+          for (std::size_t e = 0; e < poly.size() && !excluded; ++e)
+            if (distance_to_segment(p, poly[e], poly[(e + 1) % poly.size()]) < 0.5 * dx) excluded = true;
+          if (excluded) break;
+        }
+        if (excluded) {
+          ++n_excluded_sites_;
+          continue;
+        }
+        // Hydrostatic start (PHYSICS.md section 3): rho from the Tait inverse
+        // of rho0 g (H - y); mass = rho * cell area so that the lattice is
+        // the compressed state at rest.
+        const double rho = eos_.density(params_.density * g * (top - y));
+        pos_.push_back(p);
+        rho_.push_back(rho);
+        mass_.push_back(rho * sx * sy * stretch);
+        ids_.push_back(static_cast<int>(ids_.size()));
+      }
+    }
+  }
+  const std::size_t n = pos_.size();
+  pos_old_ = pos_;
+  vel_.assign(n, Vec2::Zero());
+  acc_.assign(n, Vec2::Zero());
+  xsph_.assign(n, Vec2::Zero());
+  ext_force_.assign(n, Vec2::Zero());
+  drho_.assign(n, 0.0);
+  max_mu_.assign(n, 0.0);
+}
+
+// ---------------------------------------------------------------------------
+// Neighbour search: mirror particles, binning, packing in cell order.
+
+void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressure) {
+  const auto t0 = Clock::now();
+  const std::size_t n = pos_.size();
+  const double sup = kernel_.support();
+  const double L = tank_.length, H = tank_.height;
+
+  all_x_.resize(n);
+  all_y_.resize(n);
+  all_vx_.resize(n);
+  all_vy_.resize(n);
+  all_rho_.resize(n);
+  all_src_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    all_x_[i] = pos_[i].x();
+    all_y_[i] = pos_[i].y();
+    all_vx_[i] = vel_[i].x();
+    all_vy_[i] = vel_[i].y();
+    all_rho_[i] = rho_for_pressure[i];
+    all_src_[i] = static_cast<int>(i);
+  }
+  // Free-slip walls: a particle within the support of a wall gets a mirror
+  // image across it with the normal velocity reversed, tangential kept, same
+  // density and pressure; near a corner also the image across both walls.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = pos_[i].x(), y = pos_[i].y();
+    double mx[3], my[3];
+    double sx[3], sy[3];
+    int nxm = 0, nym = 0;
+    mx[nxm] = x, sx[nxm++] = 1.0;
+    if (x < sup) mx[nxm] = -x, sx[nxm++] = -1.0;
+    if (x > L - sup) mx[nxm] = 2.0 * L - x, sx[nxm++] = -1.0;
+    my[nym] = y, sy[nym++] = 1.0;
+    if (y < sup) my[nym] = -y, sy[nym++] = -1.0;
+    if (y > H - sup) my[nym] = 2.0 * H - y, sy[nym++] = -1.0;
+    for (int a = 0; a < nxm; ++a) {
+      for (int b = 0; b < nym; ++b) {
+        if (a == 0 && b == 0) continue;
+        all_x_.push_back(mx[a]);
+        all_y_.push_back(my[b]);
+        all_vx_.push_back(sx[a] * vel_[i].x());
+        all_vy_.push_back(sy[b] * vel_[i].y());
+        all_rho_.push_back(rho_for_pressure[i]);
+        all_src_.push_back(static_cast<int>(i));
+      }
+    }
+  }
+  n_all_ = all_x_.size();
+  grid_.build(all_x_.data(), all_y_.data(), n_all_);
+
+  s_x_.resize(n_all_);
+  s_y_.resize(n_all_);
+  s_vx_.resize(n_all_);
+  s_vy_.resize(n_all_);
+  s_rho_.resize(n_all_);
+  s_m_.resize(n_all_);
+  s_prho2_.resize(n_all_);
+  s_c_.resize(n_all_);
+  s_src_.resize(n_all_);
+  s_real_.resize(n_all_);
+  const std::vector<int>& order = grid_.order();
+  const long n_all = static_cast<long>(n_all_);
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long k = 0; k < n_all; ++k) {
+    const int a = order[k];
+    const int src = all_src_[a];
+    const double rho = all_rho_[a];
+    s_x_[k] = all_x_[a];
+    s_y_[k] = all_y_[a];
+    s_vx_[k] = all_vx_[a];
+    s_vy_[k] = all_vy_[a];
+    s_rho_[k] = rho;
+    s_m_[k] = mass_[src];
+    s_prho2_[k] = eos_.pressure(rho) / (rho * rho);
+    s_c_[k] = eos_.sound_speed(rho);
+    s_src_[k] = src;
+    s_real_[k] = static_cast<std::size_t>(a) < n ? 1 : 0;
+  }
+  t_search_ += seconds_since(t0);
+}
+
+bool FluidModel::pair_barred(double xi, double yi, double xj, double yj, int cell) const {
+  for (int b = block_barrier_start_[cell]; b < block_barrier_start_[cell + 1]; ++b) {
+    const auto& bar = barriers_[block_barrier_list_[b]];
+    if (segments_cross(xi, yi, xj, yj, bar.a, bar.b)) return true;
+  }
+  return false;
+}
+
+// The force pass (gather: each particle sums over its neighbours and writes
+// only its own rates, so the result does not depend on the thread count).
+// kVisc: 0 = Monaghan artificial viscosity, 1 = laminar viscosity.
+template <bool kBarriers, int kVisc>
+void FluidModel::force_loop() {
+  const long n = static_cast<long>(pos_.size());
+  const CubicSpline2D K = kernel_;
+  const double sup2 = K.support() * K.support();
+  const double h = K.h;
+  const double eta2 = params_.viscosity.eta2 * h * h;
+  const double alpha = params_.viscosity.alpha, beta = params_.viscosity.beta;
+  const double four_nu = 4.0 * params_.viscosity.nu;
+  const double eps = params_.xsph;
+  const double delta_hc0 = params_.delta * h * eos_.c0;
+  const bool use_delta = params_.delta > 0.0;
+  const int nx = grid_.nx(), ny = grid_.ny();
+  const std::vector<int>& cell_of = grid_.cell_index();
+  const double* sx = s_x_.data();
+  const double* sy = s_y_.data();
+  const double* svx = s_vx_.data();
+  const double* svy = s_vy_.data();
+  const double* srho = s_rho_.data();
+  const double* sm = s_m_.data();
+  const double* sp = s_prho2_.data();
+  const double* sc = s_c_.data();
+
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const int cell = cell_of[i];
+    const int cx = cell % nx, cy = cell / nx;
+    const double xi = all_x_[i], yi = all_y_[i];
+    const double vxi = all_vx_[i], vyi = all_vy_[i];
+    const double rhoi = rho_eval_[i];
+    const double pi_ = eos_.pressure(rhoi) / (rhoi * rhoi);
+    const double ci = eos_.sound_speed(rhoi);
+    const bool check = kBarriers && block_barrier_start_[cell] != block_barrier_start_[cell + 1];
+    double ax = 0.0, ay = 0.0, drho = 0.0, xx = 0.0, xy = 0.0, mu_max = 0.0;
+    for (int row = cy - 1; row <= cy + 1; ++row) {
+      if (row < 0 || row >= ny) continue;
+      int b = 0, e = 0;
+      grid_.row_slice(cx, row, b, e);
+      for (int k = b; k < e; ++k) {
+        const double dx = xi - sx[k], dy = yi - sy[k];
+        const double r2 = dx * dx + dy * dy;
+        if (r2 >= sup2) continue;
+        if constexpr (kBarriers) {
+          if (check && pair_barred(xi, yi, sx[k], sy[k], cell)) continue;
+        }
+        const double r = std::sqrt(r2);
+        const double q = r * K.inv_h;
+        double w, fr;  // W and (dW/dr)/r
+        if (q < 1.0) {
+          w = K.sigma * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+          fr = K.sigma * K.inv_h * K.inv_h * (-2.0 + 1.5 * q);
+        } else {
+          const double s = 2.0 - q;
+          w = K.sigma * s * s * s / 6.0;
+          fr = -0.5 * K.sigma * K.inv_h * s * s / r;
+        }
+        const double mj = sm[k], rhoj = srho[k];
+        const double dvx = vxi - svx[k], dvy = vyi - svy[k];
+        const double vr = dvx * dx + dvy * dy;
+        drho += mj * vr * fr;
+        double pij = pi_ + sp[k];
+        if constexpr (kVisc == 0) {
+          if (vr < 0.0) {
+            const double mu = h * vr / (r2 + eta2);
+            pij += (-alpha * 0.5 * (ci + sc[k]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
+            mu_max = std::max(mu_max, -mu);
+          }
+        }
+        const double fp = mj * pij * fr;
+        ax -= fp * dx;
+        ay -= fp * dy;
+        if constexpr (kVisc == 1) {
+          const double fv = mj * four_nu * fr * r2 / ((rhoi + rhoj) * (r2 + eta2));
+          ax += fv * dvx;
+          ay += fv * dvy;
+          mu_max = std::max(mu_max, h * std::abs(vr) / (r2 + eta2));
+        }
+        if (use_delta) drho -= delta_hc0 * 2.0 * (rhoj - rhoi) * fr * r2 / (r2 + eta2) * mj / rhoj;
+        const double wx = mj / (0.5 * (rhoi + rhoj)) * w;
+        xx -= wx * dvx;
+        xy -= wx * dvy;
+      }
+    }
+    acc_[i] = Vec2(ax, ay);
+    drho_[i] = drho;
+    xsph_[i] = Vec2(eps * xx, eps * xy);
+    max_mu_[i] = mu_max;
+  }
+}
+
+void FluidModel::compute_rates(double t) {
+  build_neighbour_data(rho_eval_);
+  const auto t0 = Clock::now();
+  const bool laminar = params_.viscosity.model == ViscosityParams::Model::laminar;
+  if (any_barrier_) {
+    laminar ? force_loop<true, 1>() : force_loop<true, 0>();
+  } else {
+    laminar ? force_loop<false, 1>() : force_loop<false, 0>();
+  }
+  const Vec2 b = body_(t);
+  for (Vec2& a : acc_) a += b;
+  t_force_ += seconds_since(t0);
+}
+
+void FluidModel::shepard_filter() {
+  // rho_i = sum_j m_j W_ij / sum_j (m_j / rho_j) W_ij, self included, at the
+  // final positions (the neighbour data are those of the last force pass).
+  const long n = static_cast<long>(pos_.size());
+  for (std::size_t k = 0; k < n_all_; ++k) s_rho_[k] = rho_[s_src_[k]];
+  std::vector<double> out(pos_.size());
+  const double sup2 = kernel_.support() * kernel_.support();
+  const int nx = grid_.nx(), ny = grid_.ny();
+  const std::vector<int>& cell_of = grid_.cell_index();
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const int cell = cell_of[i];
+    const int cx = cell % nx, cy = cell / nx;
+    const double xi = all_x_[i], yi = all_y_[i];
+    const bool check = any_barrier_ && block_barrier_start_[cell] != block_barrier_start_[cell + 1];
+    double num = 0.0, den = 0.0;
+    for (int row = std::max(0, cy - 1); row <= std::min(ny - 1, cy + 1); ++row) {
+      int b = 0, e = 0;
+      grid_.row_slice(cx, row, b, e);
+      for (int k = b; k < e; ++k) {
+        const double dx = xi - s_x_[k], dy = yi - s_y_[k];
+        const double r2 = dx * dx + dy * dy;
+        if (r2 >= sup2) continue;
+        if (check && pair_barred(xi, yi, s_x_[k], s_y_[k], cell)) continue;
+        const double w = kernel_.value(std::sqrt(r2));
+        num += s_m_[k] * w;
+        den += s_m_[k] / s_rho_[k] * w;
+      }
+    }
+    out[i] = den > 0.0 ? num / den : rho_[i];
+  }
+  rho_.swap(out);
+}
+
+// ---------------------------------------------------------------------------
+// Time stepping (kick-drift-kick).
+
+void FluidModel::begin_step(double t, double dt) {
+  SEICHE_CHECK(!in_step_, "begin_step called twice without end_step");
+  SEICHE_CHECK(dt > 0.0, "time step must be positive");
+  if (params_.reorder_every > 0 && n_steps_ > 0 && n_steps_ % params_.reorder_every == 0) reorder_by_cell();
+  const long n = static_cast<long>(pos_.size());
+  rho_eval_.resize(pos_.size());
+  pos_old_ = pos_;
+  const double half = 0.5 * dt;
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    vel_[i] += half * acc_[i];
+    rho_[i] += half * drho_[i];                   // rho at t + dt/2
+    rho_eval_[i] = rho_[i] + half * drho_[i];     // predicted rho at t + dt for the pressure
+    pos_[i] += dt * (vel_[i] + xsph_[i]);
+    ext_force_[i].setZero();
+  }
+  in_step_ = true;
+  step_dt_ = dt;
+  check_positions(t + dt);
+}
+
+void FluidModel::correct(std::size_t i, const Vec2& dx, const Vec2& dv) {
+  SEICHE_CHECK(in_step_, "correct() must be called between begin_step and end_step");
+  SEICHE_CHECK(i < pos_.size(), "particle index out of range");
+  pos_[i] += dx;
+  vel_[i] += dv;
+}
+
+void FluidModel::add_force(std::size_t i, const Vec2& f) {
+  SEICHE_CHECK(in_step_, "add_force() must be called between begin_step and end_step");
+  SEICHE_CHECK(i < pos_.size(), "particle index out of range");
+  ext_force_[i] += f;
+}
+
+void FluidModel::end_step(double t, double dt) {
+  SEICHE_CHECK(in_step_, "end_step called without begin_step");
+  SEICHE_CHECK(dt == step_dt_, "end_step dt differs from begin_step dt");
+  check_positions(t + dt);  // corrections may have moved particles
+  compute_rates(t + dt);
+  const long n = static_cast<long>(pos_.size());
+  const double half = 0.5 * dt;
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    vel_[i] += half * (acc_[i] + ext_force_[i] / mass_[i]);
+    rho_[i] += half * drho_[i];
+  }
+  in_step_ = false;
+  ++n_steps_;
+  time_ = t + dt;
+  if (params_.shepard_every > 0 && n_steps_ % params_.shepard_every == 0) shepard_filter();
+  check_state(time_);
+}
+
+void FluidModel::step(double t, double dt) {
+  begin_step(t, dt);
+  end_step(t, dt);
+}
+
+void FluidModel::reorder_by_cell() {
+  // The cells of the last neighbour search are those of the current positions.
+  const std::size_t n = pos_.size();
+  const std::vector<int>& cell_of = grid_.cell_index();
+  std::vector<int> count(static_cast<std::size_t>(grid_.n_cells()) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++count[cell_of[i] + 1];
+  for (int c = 0; c < grid_.n_cells(); ++c) count[c + 1] += count[c];
+  std::vector<int> perm(n);
+  for (std::size_t i = 0; i < n; ++i) perm[count[cell_of[i]]++] = static_cast<int>(i);
+  auto apply = [&perm](auto& v) {
+    auto copy = v;
+    for (std::size_t k = 0; k < perm.size(); ++k) v[k] = copy[perm[k]];
+  };
+  apply(pos_);
+  apply(vel_);
+  apply(acc_);
+  apply(xsph_);
+  apply(mass_);
+  apply(rho_);
+  apply(drho_);
+  apply(max_mu_);
+  apply(ids_);
+}
+
+// ---------------------------------------------------------------------------
+// Checks.
+
+void FluidModel::fail_particle(std::size_t i, const std::string& what, double t) const {
+  std::ostringstream where;
+  where << "fluid particle " << i << " (id " << ids_[i] << ") at " << format_point(pos_[i]);
+  throw RunError(what, where.str(), t);
+}
+
+void FluidModel::check_positions(double t) const {
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    const Vec2& p = pos_[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) fail_particle(i, "position is not finite", t);
+    if (!tank_.contains(p)) {
+      std::ostringstream s;
+      s << "particle left the tank [0, " << tank_.length << "] x [0, " << tank_.height << "] m";
+      fail_particle(i, s.str(), t);
+    }
+  }
+}
+
+void FluidModel::check_state(double t) const {
+  const double lo = params_.density_min_ratio * params_.density, hi = params_.density_max_ratio * params_.density;
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    if (!std::isfinite(vel_[i].x()) || !std::isfinite(vel_[i].y())) fail_particle(i, "velocity is not finite", t);
+    if (!(rho_[i] >= lo && rho_[i] <= hi)) {
+      std::ostringstream s;
+      s << "density " << rho_[i] << " kg/m^3 outside the sane range [" << lo << ", " << hi << "]";
+      fail_particle(i, s.str(), t);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------
+// Time-step limits.
+
+StepLimits FluidModel::step_limits() const {
+  double a_max = 0.0, mu_max = 0.0, v_max = 0.0, rho_max = params_.density;
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    a_max = std::max(a_max, acc_[i].norm());
+    mu_max = std::max(mu_max, max_mu_[i]);
+    v_max = std::max(v_max, vel_[i].norm());
+    rho_max = std::max(rho_max, rho_[i]);
+  }
+  const double h = kernel_.h;
+  const double c_max = eos_.sound_speed(rho_max);
+  StepLimits lim;
+  lim.cfl = params_.cfl * h / (c_max + std::max(v_max, mu_max));
+  lim.force = a_max > 0.0 ? params_.cfl * std::sqrt(h / a_max) : std::numeric_limits<double>::infinity();
+  lim.viscous = params_.viscosity.model == ViscosityParams::Model::laminar
+                    ? 0.125 * h * h / params_.viscosity.nu
+                    : std::numeric_limits<double>::infinity();
+  return lim;
+}
+
+double FluidModel::stable_dt() const { return step_limits().min(); }
+
+}  // namespace seiche::fluid

@@ -1,0 +1,165 @@
+// Reading and validating the scene's `fluid:` section, and the builder.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "seiche/core/config.h"
+#include "seiche/core/errors.h"
+#include "seiche/core/scene.h"
+#include "seiche/fluid/fluid_model.h"
+
+namespace seiche::fluid {
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+WaterBox read_box(const ConfigNode& node, const Tank& tank) {
+  WaterBox b;
+  b.lo = node.vec2("lo");
+  b.hi = node.vec2("hi");
+  if (!(b.hi.x() > b.lo.x() && b.hi.y() > b.lo.y())) node.fail("hi", "must lie above and right of lo " + fmt(b.lo.x()) + ", " + fmt(b.lo.y()));
+  if (b.lo.x() < 0.0 || b.lo.y() < 0.0) node.fail("lo", "water outside the tank: lo must be >= [0, 0]");
+  if (b.hi.x() > tank.length || b.hi.y() > tank.height)
+    node.fail("hi", "water outside the tank: hi must be <= [" + fmt(tank.length) + ", " + fmt(tank.height) + "] (tank length, height)");
+  return b;
+}
+
+}  // namespace
+
+FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
+                              const std::vector<std::vector<Vec2>>& structures) {
+  (void)structures;
+  FluidParams p;
+  const Tank& tank = common.tank;
+  p.density = s.number("density", 1000.0, Range::closed(1.0, 1.0e5));
+  p.dx = s.number("dx", 0.0015, Range::left_open(0.0, 0.25 * std::min(tank.length, tank.height)));
+  p.smoothing_ratio = s.number("smoothing_ratio", 1.33, Range::closed(1.0, 2.5));
+  if (!s.has("sound_speed")) {
+    s.text("sound_speed", "auto");
+  } else {
+    try {
+      p.sound_speed = s.number("sound_speed", Range::positive());
+    } catch (const InputError&) {
+      try {
+        s.choice("sound_speed", {"auto"});
+      } catch (const InputError&) {
+        s.fail("sound_speed", "allowed: auto or a number in (0, inf) (m/s)");
+      }
+    }
+  }
+  p.sound_speed_factor = s.number("sound_speed_factor", 10.0, Range::closed(1.0, 100.0));
+  p.gamma = s.number("gamma", 7.0, Range::closed(1.0, 10.0));
+
+  // Viscosity: keys of the other model are unknown keys, not silently ignored.
+  if (auto v = s.optional_child("viscosity")) {
+    const std::string model = v->choice("model", {"artificial", "laminar"}, "artificial");
+    p.viscosity.eta2 = v->number("eta2", 0.001, Range::left_open(0.0, 1.0));
+    if (model == "artificial") {
+      p.viscosity.model = ViscosityParams::Model::artificial;
+      p.viscosity.alpha = v->number("alpha", 1.0, Range::closed(0.0, 10.0));
+      p.viscosity.beta = v->number("beta", 0.2, Range::closed(0.0, 10.0));
+    } else {
+      p.viscosity.model = ViscosityParams::Model::laminar;
+      p.viscosity.nu = v->number("nu", 1.0e-6, Range::left_open(0.0, 1.0));
+    }
+  }
+  p.xsph = s.number("xsph", 0.005, Range::closed(0.0, 1.0));
+  p.cfl = s.number("cfl", 0.2, Range::left_open(0.0, 1.0));
+  if (auto d = s.optional_child("density_diffusion")) p.delta = d->number("delta", 0.0, Range::closed(0.0, 1.0));
+  p.shepard_every = s.integer("shepard_every", 0, 0, 1000000);
+  p.reorder_every = s.integer("reorder_every", 100, 0, 1000000);
+  p.threads = s.integer("threads", 0, 0, 1024);
+
+  // Water: a list of rectangles, or {depth: H} for the whole tank floor.
+  const ConfigNode water = s.child("water");
+  if (water.is_sequence()) {
+    for (const ConfigNode& e : water.elements()) p.water.push_back(read_box(e, tank));
+    if (p.water.empty()) s.fail("water", "give at least one box {lo: [x0, y0], hi: [x1, y1]} or {depth: H}");
+  } else {
+    const double depth = water.number("depth", Range::left_open(0.0, tank.height));
+    p.water.push_back({Vec2(0.0, 0.0), Vec2(tank.length, depth)});
+  }
+  const std::vector<ConfigNode> boxes = water.is_sequence() ? water.elements() : std::vector<ConfigNode>{water};
+  for (std::size_t i = 0; i < p.water.size(); ++i) {
+    const Vec2 size = p.water[i].hi - p.water[i].lo;
+    if (size.x() < 2.0 * p.dx || size.y() < 2.0 * p.dx) {
+      const std::string msg = "dx = " + fmt(p.dx) + " m is too large for this water block of " + fmt(size.x()) +
+                              " x " + fmt(size.y()) + " m: it needs at least 2 dx per side";
+      if (water.is_sequence()) boxes[i].fail("hi", msg);
+      water.fail("depth", msg);
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const WaterBox &a = p.water[i], &b = p.water[j];
+      if (a.lo.x() < b.hi.x() && b.lo.x() < a.hi.x() && a.lo.y() < b.hi.y() && b.lo.y() < a.hi.y())
+        boxes[i].fail("lo", "water box overlaps water[" + std::to_string(j) + "]");
+    }
+  }
+
+  if (auto pert = s.optional_child("perturbation")) {
+    p.perturbation_mode = pert->integer("mode", 1, 1, 100);
+    p.perturbation_amplitude = pert->number("amplitude", Range::any());
+    for (const WaterBox& b : p.water) {
+      const double depth = b.hi.y() - b.lo.y();
+      if (std::abs(p.perturbation_amplitude) > 0.5 * depth)
+        pert->fail("amplitude", "must not exceed half the water depth (" + fmt(0.5 * depth) + " m)");
+      if (b.hi.y() + std::abs(p.perturbation_amplitude) > tank.height)
+        pert->fail("amplitude", "the perturbed surface would rise above the tank height " + fmt(tank.height) + " m");
+    }
+  }
+
+  // Level gauges: left and right walls always; more as [{name, x}].
+  p.gauges = {{"left", Vec2(0.0, 0.0)}, {"right", Vec2(tank.length, 0.0)}};
+  if (auto g = s.optional_child("gauges")) {
+    if (!g->is_sequence()) g->fail("must be a list of {name: <text>, x: <m>}");
+    for (const ConfigNode& e : g->elements()) {
+      const std::string name = e.text("name");
+      if (!valid_name(name)) e.fail("name", "allowed: letters, digits and _");
+      for (const NamedPoint& q : p.gauges)
+        if (q.name == name) e.fail("name", "gauge name already used (left and right are the wall gauges)");
+      p.gauges.push_back({name, Vec2(e.number("x", Range::closed(0.0, tank.length)), 0.0)});
+    }
+  }
+  if (auto pr = s.optional_child("probes")) {
+    if (!pr->is_sequence()) pr->fail("must be a list of {name: <text>, at: [x, y]}");
+    for (const ConfigNode& e : pr->elements()) {
+      const std::string name = e.text("name");
+      if (!valid_name(name)) e.fail("name", "allowed: letters, digits and _");
+      for (const NamedPoint& q : p.probes)
+        if (q.name == name) e.fail("name", "probe name already used");
+      const Vec2 at = e.vec2("at");
+      if (!tank.contains(at)) e.fail("at", "probe outside the tank [0, " + fmt(tank.length) + "] x [0, " + fmt(tank.height) + "]");
+      p.probes.push_back({name, at});
+    }
+  }
+  if (p.sound_speed <= 0.0 && common.body_force.gravity.norm() == 0.0)
+    s.fail("sound_speed", "auto needs gravity; give sound_speed in m/s");
+  return p;
+}
+
+std::shared_ptr<FluidModel> build_fluid(const ConfigNode& section, const SceneCommon& common,
+                                        const std::vector<std::vector<Vec2>>& structures) {
+  const FluidParams p = read_fluid_params(section, common, structures);
+  auto model = std::make_shared<FluidModel>(p, common, structures);
+  if (model->n_particles() == 0) section.fail("water", "no particles: every lattice site lies inside a structure");
+  const double limit = model->stable_dt();
+  if (common.dt > 0.0 && common.dt > limit) {
+    const StepLimits lim = model->step_limits();
+    throw InputError("time.dt: value " + fmt(common.dt) + " exceeds the fluid's stable time step " + fmt(limit) +
+                     " s (CFL limit " + fmt(lim.cfl) + " s, force limit " + fmt(lim.force) +
+                     " s at cfl = " + fmt(p.cfl) + "); allowed: dt <= " + fmt(limit) + " or 0 (auto)");
+  }
+  return model;
+}
+
+}  // namespace seiche::fluid

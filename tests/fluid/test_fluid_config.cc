@@ -1,0 +1,93 @@
+// Reading the `fluid:` section: defaults, and bad sections with the exact message.
+#include <gtest/gtest.h>
+
+#include "fluid_test_util.h"
+#include "seiche/core/config.h"
+#include "seiche/core/errors.h"
+
+using namespace seiche;
+using namespace seiche::fluid;
+
+namespace {
+
+std::string error_of(const std::string& yaml, double dt = 0.0) {
+  try {
+    const ConfigNode root = ConfigNode::load_string(yaml, {}, "scene.yaml");
+    SceneCommon c = ftest::paper_common();
+    c.dt = dt;
+    build_fluid(root.child("fluid"), c);
+    root.check_no_unknown_keys();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(FluidConfig, DefaultsOfThePaper) {
+  const ConfigNode root = ConfigNode::load_string("fluid:\n  dx: 0.005\n  water: {depth: 0.1}\n", {}, "scene.yaml");
+  const FluidParams p = read_fluid_params(root.child("fluid"), ftest::paper_common());
+  root.check_no_unknown_keys();
+  EXPECT_EQ(p.density, 1000.0);
+  EXPECT_EQ(p.smoothing_ratio, 1.33);
+  EXPECT_EQ(p.sound_speed, 0.0);  // auto
+  EXPECT_EQ(p.viscosity.alpha, 1.0);
+  EXPECT_EQ(p.viscosity.beta, 0.2);
+  EXPECT_EQ(p.viscosity.eta2, 0.001);
+  EXPECT_EQ(p.xsph, 0.005);
+  EXPECT_EQ(p.delta, 0.0);
+  ASSERT_EQ(p.water.size(), 1u);
+  EXPECT_EQ(p.water[0].hi, Vec2(0.30, 0.1));
+  ASSERT_EQ(p.gauges.size(), 2u);
+  EXPECT_EQ(p.gauges[1].point.x(), 0.30);
+}
+
+TEST(FluidConfig, FullSection) {
+  const ConfigNode root = ConfigNode::load_string(R"(
+fluid:
+  dx: 0.004
+  sound_speed: 15
+  viscosity: {model: laminar, nu: 1.0e-6}
+  density_diffusion: {delta: 0.1}
+  shepard_every: 30
+  water:
+    - {lo: [0, 0], hi: [0.1, 0.2]}
+  gauges: [{name: mid, x: 0.15}]
+  probes: [{name: floor, at: [0.05, 0.0]}]
+  threads: 1
+)", {}, "scene.yaml");
+  auto m = build_fluid(root.child("fluid"), ftest::paper_common());
+  root.check_no_unknown_keys();
+  EXPECT_EQ(m->c0(), 15.0);
+  EXPECT_EQ(m->n_particles(), 25u * 50u);
+  EXPECT_EQ(m->params().viscosity.model, ViscosityParams::Model::laminar);
+  EXPECT_EQ(m->params().gauges.size(), 3u);
+}
+
+TEST(FluidConfig, RejectsBadSections) {
+  EXPECT_EQ(error_of("fluid:\n  dx: -0.001\n  water: {depth: 0.1}\n"),
+            "scene.yaml:2: fluid.dx: value -0.001: out of range; allowed: numbers in (0, 0.0625]");
+  EXPECT_EQ(error_of("fluid:\n  dx: 0.002\n  water:\n    - {lo: [0, 0], hi: [0.4, 0.1]}\n"),
+            "scene.yaml:4: fluid.water[0].hi: value [0.4, 0.1]: water outside the tank: hi must be <= [0.3, 0.25] "
+            "(tank length, height)");
+  EXPECT_EQ(error_of("fluid:\n  dx: 0.02\n  water:\n    - {lo: [0, 0], hi: [0.03, 0.1]}\n"),
+            "scene.yaml:4: fluid.water[0].hi: value [0.03, 0.1]: dx = 0.02 m is too large for this water block of "
+            "0.03 x 0.1 m: it needs at least 2 dx per side");
+  EXPECT_EQ(error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  viscosity: {model: artificial, nu: 1e-6}\n"),
+            error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  viscosity: {model: artificial, nu: 1e-6}\n"));
+  const std::string unknown =
+      error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  viscosity: {model: artificial, nu: 1e-6}\n");
+  EXPECT_NE(unknown.find("fluid.viscosity.nu"), std::string::npos) << unknown;
+  EXPECT_EQ(error_of("fluid:\n  dx: 0.002\n  sound_speed: fast\n  water: {depth: 0.1}\n"),
+            "scene.yaml:3: fluid.sound_speed: value fast: allowed: auto or a number in (0, inf) (m/s)");
+  EXPECT_EQ(error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  gauges: [{name: left, x: 0.1}]\n"),
+            "scene.yaml:4: fluid.gauges[0].name: value left: gauge name already used (left and right are the wall "
+            "gauges)");
+  EXPECT_EQ(error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  probes: [{name: p, at: [0.1, 0.3]}]\n"),
+            "scene.yaml:4: fluid.probes[0].at: value [0.1, 0.3]: probe outside the tank [0, 0.3] x [0, 0.25]");
+  EXPECT_EQ(error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.3}\n"),
+            "scene.yaml:3: fluid.water.depth: value 0.3: out of range; allowed: numbers in (0, 0.25]");
+  const std::string dt = error_of("fluid:\n  dx: 0.003\n  water: {depth: 0.1}\n", 1e-3);
+  EXPECT_EQ(dt.rfind("time.dt: value 0.001 exceeds the fluid's stable time step", 0), 0u) << dt;
+}

@@ -1,0 +1,90 @@
+// Unit tests: cubic spline kernel and Tait equation of state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seiche/fluid/eos.h"
+#include "seiche/fluid/kernel.h"
+
+using seiche::fluid::CubicSpline2D;
+using seiche::fluid::TaitEos;
+
+TEST(Kernel, IntegratesToOne) {
+  // Midpoint rule on a fine polar grid over the support.
+  const CubicSpline2D k(0.002);
+  const int n = 4000;
+  const double dr = k.support() / n;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double r = (i + 0.5) * dr;
+    sum += 2.0 * M_PI * r * k.value(r) * dr;
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-6);
+}
+
+TEST(Kernel, LatticeSumIsOneAndGradientMomentIsMinusIdentity) {
+  // sum_j V_j W(x - x_j) = 1 and sum_j V_j (x_j - x) (x) grad W = -I... written
+  // with r_ij = x_i - x_j: sum_j V_j r_ij (x) grad_i W_ij = I for h = 1.33 dx.
+  const double dx = 0.001;
+  const CubicSpline2D k(1.33 * dx);
+  double s = 0.0, mxx = 0.0, mxy = 0.0, myy = 0.0, gx = 0.0, gy = 0.0;
+  for (int i = -5; i <= 5; ++i)
+    for (int j = -5; j <= 5; ++j) {
+      const double x = i * dx + 0.3 * dx, y = j * dx - 0.1 * dx;  // off-lattice point
+      const double r = std::hypot(x, y);
+      s += dx * dx * k.value(r);
+      const double f = k.derivative_over_r(r);
+      mxx += dx * dx * x * x * f;
+      mxy += dx * dx * x * y * f;
+      myy += dx * dx * y * y * f;
+      gx += dx * dx * x * f;
+      gy += dx * dx * y * f;
+    }
+  EXPECT_NEAR(s, 1.0, 0.01);
+  EXPECT_NEAR(-mxx, 1.0, 0.03);  // lattice sums at h = 1.33 dx are within ~2 %
+  EXPECT_NEAR(-myy, 1.0, 0.03);
+  EXPECT_NEAR(mxy, 0.0, 1e-3);
+  EXPECT_NEAR(gx * dx, 0.0, 5e-3);  // gradient of a constant vanishes
+  EXPECT_NEAR(gy * dx, 0.0, 5e-3);
+}
+
+TEST(Kernel, DerivativeMatchesFiniteDifferenceAndCompactSupport) {
+  const CubicSpline2D k(0.003);
+  for (double q = 0.05; q < 1.99; q += 0.07) {
+    const double r = q * k.h, e = 1e-8;
+    const double fd = (k.value(r + e) - k.value(r - e)) / (2 * e);
+    EXPECT_NEAR(k.derivative(r), fd, 1e-5 * std::abs(k.sigma / k.h)) << q;
+    EXPECT_NEAR(k.derivative_over_r(r) * r, k.derivative(r), 1e-9 * std::abs(k.sigma / k.h)) << q;
+    EXPECT_LE(k.derivative(r), 0.0);
+  }
+  EXPECT_EQ(k.value(2.0 * k.h), 0.0);
+  EXPECT_EQ(k.derivative(2.0 * k.h + 1e-9), 0.0);
+  EXPECT_NEAR(k.value(0.0), 15.0 / (7.0 * M_PI * k.h * k.h) * 2.0 / 3.0, 1e-9);
+  // Continuity at q = 1.
+  EXPECT_NEAR(k.value(k.h * (1 - 1e-12)), k.value(k.h * (1 + 1e-12)), 1e-6);
+}
+
+TEST(Eos, RoundTripAndHydrostatic) {
+  const TaitEos eos(1000.0, 10.0, 7.0);
+  EXPECT_DOUBLE_EQ(eos.stiffness(), 1000.0 * 100.0 / 7.0);
+  EXPECT_DOUBLE_EQ(eos.pressure(1000.0), 0.0);
+  for (double p : {-5000.0, -10.0, 0.0, 981.0, 1.0e4, 5.0e4}) EXPECT_NEAR(eos.pressure(eos.density(p)), p, 1e-8);
+  for (double rho : {950.0, 1000.0, 1001.3, 1080.0}) EXPECT_NEAR(eos.density(eos.pressure(rho)), rho, 1e-10);
+  // gamma != 7 takes the pow() path.
+  const TaitEos eos3(1000.0, 20.0, 3.0);
+  EXPECT_NEAR(eos3.pressure(eos3.density(981.0)), 981.0, 1e-9);
+  // Small compression: P ~ c0^2 (rho - rho0).
+  EXPECT_NEAR(eos.pressure(1000.1), 100.0 * 0.1, 0.01);
+  EXPECT_NEAR(eos.sound_speed(1000.0), 10.0, 1e-12);
+}
+
+TEST(Eos, InternalEnergyIsIntegralOfPOverRhoSquared) {
+  const TaitEos eos(1000.0, 12.0, 7.0);
+  EXPECT_NEAR(eos.internal_energy(1000.0), 0.0, 1e-9);
+  for (double rho : {980.0, 1010.0, 1040.0}) {
+    const double e = 1e-4;
+    const double de = (eos.internal_energy(rho + e) - eos.internal_energy(rho - e)) / (2 * e);
+    EXPECT_NEAR(de, eos.pressure(rho) / (rho * rho), 1e-6);
+    EXPECT_GE(eos.internal_energy(rho), 0.0);  // minimum at rho0
+  }
+}
