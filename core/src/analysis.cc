@@ -73,6 +73,32 @@ double interpolate(const std::vector<double>& t, const std::vector<double>& y, d
   return (1.0 - s) * y[i] + s * y[i + 1];
 }
 
+namespace {
+
+// For every sample i, the lowest value between it and the nearest strictly
+// higher sample on one side (or the end), i included: the "base" that the
+// topographic prominence needs. One monotonic-stack pass, O(n): each stack
+// entry carries the minimum of the samples it absorbed, so no walk is
+// repeated (a naive walk is O(n^2) on a slowly decaying, noisy signal).
+std::vector<double> base_towards(const std::vector<double>& y, bool leftwards) {
+  const std::size_t n = y.size();
+  std::vector<double> base(n);
+  std::vector<std::pair<std::size_t, double>> stack;  // (index, min over its segment)
+  for (std::size_t step = 0; step < n; ++step) {
+    const std::size_t i = leftwards ? step : n - 1 - step;
+    double low = y[i];
+    while (!stack.empty() && y[stack.back().first] <= y[i]) {
+      low = std::min(low, stack.back().second);
+      stack.pop_back();
+    }
+    base[i] = low;
+    stack.emplace_back(i, low);
+  }
+  return base;
+}
+
+}  // namespace
+
 std::vector<Peak> find_peaks(const std::vector<double>& t, const std::vector<double>& y_in,
                              const PeakOptions& options) {
   check_samples(t, y_in, "find_peaks");
@@ -80,6 +106,8 @@ std::vector<Peak> find_peaks(const std::vector<double>& t, const std::vector<dou
   std::vector<double> y(y_in.size());
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = sign * y_in[i];
   const std::size_t n = y.size();
+  const std::vector<double> left_base = base_towards(y, true);
+  const std::vector<double> right_base = base_towards(y, false);
 
   std::vector<Peak> peaks;
   std::size_t i = 1;
@@ -93,18 +121,7 @@ std::vector<Peak> find_peaks(const std::vector<double>& t, const std::vector<dou
     if (j + 1 < n && y[j + 1] < y[i]) {
       Peak p;
       p.index = (i + j) / 2;
-      // Prominence: walk out to the first higher sample on each side.
-      double left_base = y[i];
-      for (std::size_t k = i; k-- > 0;) {
-        if (y[k] > y[i]) break;
-        left_base = std::min(left_base, y[k]);
-      }
-      double right_base = y[i];
-      for (std::size_t k = j + 1; k < n; ++k) {
-        if (y[k] > y[i]) break;
-        right_base = std::min(right_base, y[k]);
-      }
-      p.prominence = y[i] - std::max(left_base, right_base);
+      p.prominence = y[i] - std::max(left_base[i], right_base[j]);
       p.time = t[p.index];
       p.value = y[p.index];
       if (options.refine && i == j)
@@ -115,7 +132,8 @@ std::vector<Peak> find_peaks(const std::vector<double>& t, const std::vector<dou
   }
 
   if (options.min_separation > 0.0 && peaks.size() > 1) {
-    // Keep the largest first; drop any peak within the separation of a kept one.
+    // Keep the largest first; drop its neighbours (in time order) closer
+    // than the separation.
     std::vector<std::size_t> order(peaks.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
     std::stable_sort(order.begin(), order.end(),
@@ -123,8 +141,9 @@ std::vector<Peak> find_peaks(const std::vector<double>& t, const std::vector<dou
     std::vector<bool> keep(peaks.size(), true);
     for (std::size_t a : order) {
       if (!keep[a]) continue;
-      for (std::size_t b = 0; b < peaks.size(); ++b)
-        if (b != a && keep[b] && std::abs(peaks[b].time - peaks[a].time) < options.min_separation) keep[b] = false;
+      for (std::size_t b = a; b-- > 0 && peaks[a].time - peaks[b].time < options.min_separation;) keep[b] = false;
+      for (std::size_t b = a + 1; b < peaks.size() && peaks[b].time - peaks[a].time < options.min_separation; ++b)
+        keep[b] = false;
     }
     std::vector<Peak> kept;
     for (std::size_t k = 0; k < peaks.size(); ++k)
@@ -136,22 +155,39 @@ std::vector<Peak> find_peaks(const std::vector<double>& t, const std::vector<dou
 }
 
 std::vector<double> level_crossings(const std::vector<double>& t, const std::vector<double>& y, double level,
-                                    Crossing direction) {
+                                    Crossing direction, double hysteresis) {
   check_samples(t, y, "level_crossings");
+  if (!(hysteresis >= 0.0)) throw RunError("analysis::level_crossings: hysteresis must be >= 0");
+  // A crossing counts once the signal has gone from one side of the band
+  // [level - h, level + h] to the other; its time is that of the last
+  // crossing of `level` itself on the way (linear interpolation). With h = 0
+  // a sample that only touches the level is no crossing.
+  enum class Side { unknown, below, above } side = Side::unknown;
+  double last_up = 0.0, last_down = 0.0;
   std::vector<double> out;
-  for (std::size_t i = 0; i + 1 < y.size(); ++i) {
-    const double a = y[i] - level, b = y[i + 1] - level;
-    const bool up = a < 0.0 && b >= 0.0;
-    const bool down = a > 0.0 && b <= 0.0;
-    if ((up && direction != Crossing::down) || (down && direction != Crossing::up))
-      out.push_back(t[i] + (t[i + 1] - t[i]) * a / (a - b));
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const double b = y[i] - level;
+    if (i > 0) {
+      const double a = y[i - 1] - level;
+      if ((a < 0.0 && b >= 0.0) || (a > 0.0 && b <= 0.0)) {
+        const double tc = t[i - 1] + (t[i] - t[i - 1]) * a / (a - b);
+        (a < 0.0 ? last_up : last_down) = tc;
+      }
+    }
+    if (b < -hysteresis) {
+      if (side == Side::above && direction != Crossing::up) out.push_back(last_down);
+      side = Side::below;
+    } else if (b > hysteresis) {
+      if (side == Side::below && direction != Crossing::down) out.push_back(last_up);
+      side = Side::above;
+    }
   }
   return out;
 }
 
 std::optional<double> first_period_from_crossings(const std::vector<double>& t, const std::vector<double>& y,
-                                                  double level) {
-  const std::vector<double> c = level_crossings(t, y, level, Crossing::up);
+                                                  double level, double hysteresis) {
+  const std::vector<double> c = level_crossings(t, y, level, Crossing::up, hysteresis);
   if (c.size() < 2) return std::nullopt;
   return c[1] - c[0];
 }
@@ -187,8 +223,8 @@ std::optional<double> damping_ratio_log_decrement(const std::vector<double>& t, 
 }
 
 std::optional<double> dominant_frequency_crossings(const std::vector<double>& t, const std::vector<double>& y,
-                                                   double level) {
-  const std::vector<double> c = level_crossings(t, y, level, Crossing::up);
+                                                   double level, double hysteresis) {
+  const std::vector<double> c = level_crossings(t, y, level, Crossing::up, hysteresis);
   if (c.size() < 2) return std::nullopt;
   return static_cast<double>(c.size() - 1) / (c.back() - c.front());
 }

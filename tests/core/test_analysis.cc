@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "seiche/core/analysis.h"
@@ -79,6 +80,46 @@ TEST(Peaks, PlateauCountsOnceAndEndsAreNotPeaks) {
   EXPECT_DOUBLE_EQ(p[0].prominence, 2.0);
 }
 
+// Prominence by the definition, walking out from each peak: the reference
+// for the O(n) stack version.
+std::vector<double> brute_prominences(const std::vector<double>& y) {
+  std::vector<double> out;
+  std::size_t i = 1;
+  while (i + 1 < y.size()) {
+    if (!(y[i] > y[i - 1])) { ++i; continue; }
+    std::size_t j = i;
+    while (j + 1 < y.size() && y[j + 1] == y[i]) ++j;
+    if (j + 1 < y.size() && y[j + 1] < y[i]) {
+      double lb = y[i], rb = y[i];
+      for (std::size_t k = i; k-- > 0 && y[k] <= y[i];) lb = std::min(lb, y[k]);
+      for (std::size_t k = j + 1; k < y.size() && y[k] <= y[i]; ++k) rb = std::min(rb, y[k]);
+      out.push_back(y[i] - std::max(lb, rb));
+    }
+    i = j + 1;
+  }
+  return out;
+}
+
+TEST(Peaks, ProminenceMatchesTheDefinitionOnRandomSignals) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Signal s;
+    double walk = 0.0;
+    for (int i = 0; i < 500; ++i) {
+      walk += u(rng);
+      s.t.push_back(i);
+      s.y.push_back(std::round(4.0 * walk) / 4.0);  // rounding makes plateaus and ties
+    }
+    PeakOptions raw;
+    raw.refine = false;
+    const auto p = find_peaks(s.t, s.y, raw);
+    const auto ref = brute_prominences(s.y);
+    ASSERT_EQ(p.size(), ref.size());
+    for (std::size_t k = 0; k < p.size(); ++k) EXPECT_DOUBLE_EQ(p[k].prominence, ref[k]) << trial << " " << k;
+  }
+}
+
 TEST(Period, FromCrossingsAndPeaks) {
   const double T = 0.568, zeta = 0.05;
   const Signal s = damped(T, zeta, 2e-3, 3.0, 0.02);
@@ -96,6 +137,27 @@ TEST(Period, FromCrossingsAndPeaks) {
   // Not enough signal: no made-up answer.
   const Signal short_s = damped(T, zeta, 2e-3, 0.3);
   EXPECT_FALSE(first_period_from_crossings(short_s.t, short_s.y).has_value());
+}
+
+TEST(Period, HysteresisIgnoresNoiseAtTheLevel) {
+  // A sloshing-like signal (T = 0.702 s) with sample-to-sample noise of 1 mm
+  // around its 10 cm mean, recorded every 1e-4 s.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> noise(-1e-3, 1e-3);
+  Signal s;
+  for (int i = 0; i <= 30000; ++i) {
+    s.t.push_back(i * 1e-4);
+    s.y.push_back(0.1 + 0.01 * std::sin(2.0 * pi * s.t.back() / 0.702) + noise(rng));
+  }
+  EXPECT_GT(level_crossings(s.t, s.y, 0.1, Crossing::up).size(), 20u);  // chatter
+  const auto c = level_crossings(s.t, s.y, 0.1, Crossing::up, 3e-3);
+  EXPECT_EQ(c.size(), 4u);  // t = 0 is not a crossing: the signal starts on the level
+  const auto f = dominant_frequency_crossings(s.t, s.y, 0.1, 3e-3);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_NEAR(*f, 1.0 / 0.702, 0.01);
+  const auto p = first_period_from_crossings(s.t, s.y, 0.1, 3e-3);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(*p, 0.702, 0.005);
 }
 
 TEST(Damping, LogDecrementRecoversZeta) {
@@ -149,7 +211,9 @@ TEST(Mean, OverWindowIsExactForPiecewiseLinear) {
 TEST(Input, MismatchedOrUnsortedSamplesThrow) {
   EXPECT_THROW(find_peaks({0, 1, 2}, {0, 1}), seiche::RunError);
   EXPECT_THROW(level_crossings({0, 2, 1}, {0, 1, 0}), seiche::RunError);
-  EXPECT_EQ(level_crossings({0, 1, 2, 3}, {-1, 0, 1, -1}, 0.0, Crossing::both).size(), 2u);
+  EXPECT_EQ(level_crossings({0, 1, 2, 3}, {-1, 0, 1, -1}, 0.0, Crossing::both),
+            (std::vector<double>{1.0, 2.5}));
+  EXPECT_TRUE(level_crossings({0, 1, 2}, {-1, 0, -1}).empty());  // a touch is no crossing
   EXPECT_NEAR(level_crossings({0, 1}, {-1, 3}, 0.0, Crossing::up)[0], 0.25, 1e-15);
   EXPECT_TRUE(level_crossings({0, 1}, {-1, 3}, 0.0, Crossing::down).empty());
 }

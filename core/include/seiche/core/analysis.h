@@ -38,13 +38,19 @@ std::vector<Peak> find_peaks(const std::vector<double>& t, const std::vector<dou
 enum class Crossing { up, down, both };
 
 /// Times where y crosses `level`, by linear interpolation between samples.
-/// `up`: from below to at-or-above; `down`: from above to at-or-below.
+/// `up`: from below to above; `down`: from above to below. A crossing counts
+/// only once the signal has passed from one side of the band
+/// [level - hysteresis, level + hysteresis] to the other (so noise at the
+/// level is not counted many times); its time is that of the last crossing of
+/// `level` on the way. A sample that only touches the level is no crossing.
 std::vector<double> level_crossings(const std::vector<double>& t, const std::vector<double>& y,
-                                    double level = 0.0, Crossing direction = Crossing::both);
+                                    double level = 0.0, Crossing direction = Crossing::both,
+                                    double hysteresis = 0.0);
 
 /// First period: time between the first two upward crossings of `level`.
 std::optional<double> first_period_from_crossings(const std::vector<double>& t,
-                                                  const std::vector<double>& y, double level = 0.0);
+                                                  const std::vector<double>& y, double level = 0.0,
+                                                  double hysteresis = 0.0);
 
 /// First period: time between the first two peaks found with `options`.
 std::optional<double> first_period_from_peaks(const std::vector<double>& t, const std::vector<double>& y,
@@ -60,10 +66,10 @@ std::optional<double> damping_ratio_log_decrement(const std::vector<double>& t, 
                                                   double level = 0.0, const PeakOptions& options = {},
                                                   int max_cycles = 0);
 
-/// Mean frequency (Hz) from the upward crossings of `level`: (K - 1) / (c_K - c_1)
-/// for K crossings. Needs two crossings.
+/// Mean frequency (Hz) from the upward crossings of `level` (see
+/// level_crossings): (K - 1) / (c_K - c_1) for K crossings. Needs two crossings.
 std::optional<double> dominant_frequency_crossings(const std::vector<double>& t, const std::vector<double>& y,
-                                                   double level = 0.0);
+                                                   double level = 0.0, double hysteresis = 0.0);
 
 /// Frequency (Hz) of the largest spectral peak in [f_min, f_max]: the signal
 /// is resampled uniformly (linear interpolation, as many samples as given),
