@@ -12,7 +12,10 @@ water_level_* series) and snapshots.png (particles coloured by pressure, the
 plate by von Mises stress, at the first five peaks of the tip displacement, or
 at the given times). Several files: the same time-series figures with every
 run overlaid (wet against dry, plate against no plate), named compare_*.png,
-and one snapshots_<label>.png per run. Only the series present are plotted;
+and one snapshots_<label>.png per run. summary.txt lists each run's /meta
+results, peak table motion, peak tip displacement and the times of the first
+five peaks of |tip displacement x|, and water level extremes. Only the series
+present are plotted;
 axis labels take their units from the datasets' `units` attributes. The
 layout read is the one docs/output.md describes.
 """
@@ -70,6 +73,11 @@ class Run:
             meta = f["/meta"].attrs if "/meta" in f else {}
             self.status = text(meta["status"]) if "status" in meta else "unknown"
             self.scene_name = self._scene_name(text(meta["scene"])) if "scene" in meta else None
+            self.results = {}  # /meta/<result> scalar datasets: name -> (value, units)
+            if "/meta" in f:
+                for name, ds in f["/meta"].items():
+                    if isinstance(ds, h5py.Dataset) and ds.shape == ():
+                        self.results[name] = (float(ds[()]), text(ds.attrs.get("units", "")))
             if "/timeseries/time" not in f:
                 raise SystemExit(f"{path}: no /timeseries/time dataset (not a seiche run file?)")
             ts = f["/timeseries"]
@@ -294,6 +302,35 @@ def plot_snapshots(run, times, out_dir, name):
     return [path]
 
 
+def summary_lines(run):
+    """Plain-text numbers of one run: /meta results, peaks, extremes."""
+    lines = [f"run: {run.label} ({run.path}), status: {run.status}"]
+    for name, (value, units) in sorted(run.results.items()):
+        lines.append(f"  {name} = {value:.6g} {units}".rstrip())
+    for name in ("table_acceleration", "table_velocity", "table_displacement"):
+        data = run.get(name)
+        if data is not None and len(data[1]):
+            k = int(np.argmax(np.abs(data[1])))
+            lines.append(f"  peak |{name}| = {abs(data[1][k]):.6g} {run.units[name]} at t = {data[0][k]:.4f} s")
+    tip = run.get("tip_displacement_x")
+    if tip is not None and len(tip[1]):
+        k = int(np.argmax(np.abs(tip[1])))
+        lines.append(f"  peak |tip_displacement_x| = {abs(tip[1][k]):.6g} {run.units['tip_displacement_x']}"
+                     f" at t = {tip[0][k]:.4f} s")
+        times = local_maxima(tip[0], np.abs(tip[1]), N_AUTO_SNAPSHOTS)
+        if times:
+            values = [float(np.interp(t, tip[0], tip[1])) for t in times]
+            lines.append("  first peaks of |tip_displacement_x| (t s: x m): " +
+                         ", ".join(f"{t:.4f}: {v:+.5f}" for t, v in zip(times, values)))
+    for name in sorted(n for n in run.series if n.startswith(WATER_LEVEL_PREFIX)):
+        t, y = run.get(name)
+        if len(y):
+            hi, lo = int(np.argmax(y)), int(np.argmin(y))
+            lines.append(f"  {name}: max {y[hi]:.6g} at {t[hi]:.4f} s, min {y[lo]:.6g} at {t[lo]:.4f} s "
+                         f"({run.units[name]})")
+    return lines
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("runs", nargs="+", help="run.h5 files")
@@ -323,10 +360,14 @@ def main(argv=None):
     for r in runs:
         name = f"snapshots_{r.label}.png".replace(" ", "_").replace("/", "_") if several else "snapshots.png"
         written += plot_snapshots(r, snapshot_times(r, args.snapshots), out_dir, name)
+    summary = os.path.join(out_dir, "summary.txt")
+    with open(summary, "w") as out:
+        for r in runs:
+            out.write("\n".join(summary_lines(r)) + "\n")
     if not written:
         print("nothing to plot: the run files hold no known time series or snapshots", file=sys.stderr)
         return 1
-    for path in written:
+    for path in written + [summary]:
         print(path)
     return 0
 

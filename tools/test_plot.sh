@@ -73,7 +73,7 @@ EOF
   --snapshots 0.2,0.5 > "$work/two.txt"
 
 fail=0
-for f in one/excitation.png one/kinetic_energy.png one/tip_displacement.png one/water_level.png \
+for f in one/summary.txt two/summary.txt one/excitation.png one/kinetic_energy.png one/tip_displacement.png one/water_level.png \
          one/snapshots.png two/compare_excitation.png two/compare_tip_displacement.png \
          two/compare_water_level.png two/snapshots_wet.png two/snapshots_dry.png; do
   if [ ! -s "$work/$f" ]; then
