@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <regex>
 #include <sstream>
 
@@ -261,11 +262,14 @@ SampledSignal read_peer_at2(const std::string& path) {
   static const std::regex units_re(R"((^|[^A-Za-z])[gG]([^A-Za-z]|$))");
   if (!std::regex_search(header[2], units_re))
     file_error(path, 3, "the units line must say the values are in g, got '" + header[2] + "'");
+  // The NGA-West2 header line, and the older "  3000    .0100    NPTS, DT".
   static const std::regex npts_re(
       R"(^\s*NPTS\s*=\s*([0-9]+)\s*,?\s*DT\s*=\s*([-+0-9.eE]+)\s*(SEC)?[\s,]*$)",
       std::regex::icase);
+  static const std::regex npts_old_re(R"(^\s*([0-9]+)\s+([-+0-9.eE]+)\s+NPTS\s*,?\s*DT\b.*$)",
+                                      std::regex::icase);
   std::smatch m;
-  if (!std::regex_search(header[3], m, npts_re))
+  if (!std::regex_search(header[3], m, npts_re) && !std::regex_search(header[3], m, npts_old_re))
     file_error(path, 4, "expected 'NPTS= <count>, DT= <step> SEC', got '" + header[3] + "'");
   const long npts = std::strtol(m[1].str().c_str(), nullptr, 10);
   double dt = 0.0;
@@ -481,6 +485,11 @@ SampledSignal resample(const SampledSignal& in, double dt) {
   const long n_steps = std::max(1L, static_cast<long>(std::ceil((t1 - t0) / dt - 1e-9)));
   for (long k = 0; k <= n_steps; ++k) {
     const double t = std::min(t0 + static_cast<double>(k) * dt, t1);
+    // A last step shorter than 1 % of dt (round-off) merges into the one before.
+    if (k == n_steps && k > 1 && t - out.time.back() < 0.01 * dt) {
+      out.time.pop_back();
+      out.value.pop_back();
+    }
     out.time.push_back(t);
     out.value.push_back(coarsen ? box_average(in.time, in.value, t - 0.5 * dt, t + 0.5 * dt)
                                 : interpolate(in.time, in.value, t));
@@ -507,9 +516,14 @@ std::string resolve_path(const std::string& file, const std::string& scene_dir) 
   return (std::filesystem::path(scene_dir) / p).lexically_normal().string();
 }
 
+// Any finite number (Range::any() admits +-inf).
+Range finite_number() {
+  return Range::open(-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+}
+
 std::shared_ptr<const Excitation> make_sine(const ConfigNode& s) {
   SineExcitation::Params p;
-  p.amplitude = s.number("amplitude", Range::any());
+  p.amplitude = s.number("amplitude", finite_number());
   const bool has_f = s.has("frequency"), has_T = s.has("period");
   if (has_f == has_T) s.fail(has_f ? "period" : "frequency", "give exactly one of 'frequency' (Hz) and 'period' (s)");
   p.frequency = has_f ? s.number("frequency", Range::positive()) : 1.0 / s.number("period", Range::positive());
@@ -529,7 +543,7 @@ std::shared_ptr<const Excitation> make_pulse(const ConfigNode& s, MakrisBlackPul
   MakrisBlackPulse::Params p;
   p.type = type;
   p.period = s.number("period", Range::positive());
-  p.amplitude = s.number("amplitude", Range::any());
+  p.amplitude = s.number("amplitude", finite_number());
   p.start = s.number("start", 0.0, Range::non_negative());
   if (type == MakrisBlackPulse::Type::C) p.n = s.integer("n", 1, 1, 1000);
   return std::make_shared<MakrisBlackPulse>(p);
@@ -606,7 +620,7 @@ std::shared_ptr<const Excitation> make_sampled(const ConfigNode& s, const std::s
   double peak = 0.0;
   for (double a : accel) peak = std::max(peak, std::abs(a));
   double scale = 1.0;
-  if (has_scale) scale = s.number("scale", Range::any());
+  if (has_scale) scale = s.number("scale", finite_number());
   if (has_pga) {
     const double target = s.number("scale_to_pga", Range::positive());
     if (!(peak > 0.0)) s.fail("scale_to_pga", "the record has zero acceleration in the window");

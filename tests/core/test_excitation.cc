@@ -301,6 +301,16 @@ TEST(PeerAt2, ReadsElCentro) {
   EXPECT_NEAR(s.value.back(), 0.0, 1e-12);
 }
 
+TEST(PeerAt2, ReadsTheOlderHeaderLayout) {
+  const std::string path = write_file("old.at2",
+                                      "PACIFIC ENGINEERING\nIMPERIAL VALLEY, 1940\nACCELERATION TIME HISTORY IN UNITS OF G\n"
+                                      "    3    .0050    NPTS, DT\n  .1E-01 -.2E-01   .3E-01\n");
+  const SampledSignal s = read_peer_at2(path);
+  ASSERT_EQ(s.value.size(), 3u);
+  EXPECT_NEAR(s.time[2], 0.01, 1e-15);
+  EXPECT_NEAR(s.value[1], -0.02 * standard_gravity, 1e-15);
+}
+
 TEST(Record, ScaledToPgaWithBaselineAndConsistent) {
   const auto e = build(
       "excitation: {type: record, file: elcentro_1940_ns_peknold.at2, scale_to_pga: 1.57}\n",
@@ -451,6 +461,8 @@ TEST(ExcitationConfig, RejectsBadKeysAndValues) {
   EXPECT_NE(build_error("excitation: {type: pulse_a, amplitude: 1.57, period: 0.6, n: 2}\n").find("n"),
             std::string::npos);  // n belongs to pulse_c only: unknown key
   EXPECT_NE(build_error("excitation: {type: pulse_b, amplitud: 1.57, period: 0.6}\n").find("amplitude"),
+            std::string::npos);
+  EXPECT_NE(build_error("excitation: {type: pulse_a, amplitude: .inf, period: 0.6}\n").find("excitation.amplitude"),
             std::string::npos);
   EXPECT_NE(build_error("excitation: {type: shake, amplitude: 1}\n").find("excitation.type"), std::string::npos);
   const std::string rec = "excitation: {type: record, file: elcentro_1940_ns_peknold.at2, ";
