@@ -132,11 +132,22 @@ def water_level_panels(runs):
     return [([n], "water level " + n[len(WATER_LEVEL_PREFIX):]) for n in names]
 
 
+def with_plate_suffixes(runs, panels):
+    """Second and later plates write tip series with the suffix _<plate name>
+    (docs/architecture.md): draw them on the same panel as the first plate."""
+    out = []
+    for names, what in panels:
+        extra = sorted({n for r in runs for n in r.series for base in names
+                        if base.startswith("tip_") and n.startswith(base + "_")})
+        out.append((names + extra, what))
+    return out
+
+
 def plot_time_series(runs, out_dir, prefix, t_max):
     """Every standard figure for which some run has data; returns the files written."""
     written = []
-    figures = list(FIGURES) + [("water_level", "Water level at the walls (above the floor)",
-                                water_level_panels(runs))]
+    figures = [(name, title, with_plate_suffixes(runs, panels)) for name, title, panels in FIGURES]
+    figures.append(("water_level", "Water level at the walls (above the floor)", water_level_panels(runs)))
     for fig_name, title, panels in figures:
         present = [(names, what) for names, what in panels if any(r.get(n) is not None for r in runs for n in names)]
         if not present:

@@ -220,6 +220,24 @@ TEST(Sine, CyclesPhaseAndStartStayConsistent) {
   }
 }
 
+TEST(Sine, FromSceneKeys) {
+  const auto e = build("excitation: {type: sine, amplitude: 0.5, period: 0.702, cycles: 3, start: 0.1, "
+                       "initial_state: periodic}\n");
+  const auto& s = dynamic_cast<const SineExcitation&>(*e);
+  EXPECT_NEAR(s.params().frequency, 1.0 / 0.702, 1e-12);
+  EXPECT_NEAR(s.params().duration, 3 * 0.702, 1e-12);
+  EXPECT_EQ(e->acceleration(0.05), 0.0);
+  EXPECT_NEAR(e->acceleration(0.1 + 0.702 / 4), 0.5, 1e-12);
+  EXPECT_NEAR(e->displacement(0.1 + 3 * 0.702), e->displacement(0.1), 1e-12);  // whole cycles return
+  EXPECT_NE(e->describe().find("periodic"), std::string::npos);
+  EXPECT_NE(build_error("excitation: {type: sine, amplitude: 1, frequency: 2, duration: 1, cycles: 2}\n")
+                .find("at most one"),
+            std::string::npos);
+  EXPECT_NE(build_error("excitation: {type: sine, amplitude: 1, frequency: 2, initial_state: moving}\n")
+                .find("excitation.initial_state"),
+            std::string::npos);
+}
+
 // --- sampled acceleration, splines, baseline --------------------------------------------
 
 TEST(Sampled, ExactIntegralsOfPiecewiseLinearAcceleration) {
