@@ -101,27 +101,18 @@ double CoupledModel::kinetic_energy_fluid() const {
   return e;
 }
 
-void CoupledModel::step(double t, double dt) {
-  ParticleSystem& fluid = *fluid_.particles;
-  // 1-2: trial states of both sides; the structures start from last step's
-  // contact loads, so the block only has to find the change.
-  fluid.begin_step(t, dt);
-  for (std::size_t k = 0; k < structures_.size(); ++k)
-    structures_[k].structure->solve_step(t, dt, loads_[k]);
+double CoupledModel::detector_options_tolerance() const { return DetectionOptions{}.tolerance; }
 
-  // 3: invaders.
-  detector_.detect(structure_ptrs_, fluid, contacts_);
-  report_ = CouplingStepReport{};
-  report_.force.assign(structures_.size(), Vec2::Zero());
-  report_.n_invaders = static_cast<int>(contacts_.size());
-  for (const Contact& c : contacts_) report_.max_overlap = std::max(report_.max_overlap, c.depth);
-
-  // 4-5: one block per structure (an invader touches one structure only, so
-  // the structures' blocks do not couple), then the structure under its loads.
-  const auto& masses = fluid.masses();
+double CoupledModel::solve_blocks(double t, double dt, const std::vector<double>& masses,
+                                  std::vector<Vec2>& dx) {
   lambda_.assign(contacts_.size(), 0.0);
-  std::vector<Vec2> dx(contacts_.size(), Vec2::Zero());
+  dx.assign(contacts_.size(), Vec2::Zero());
+  report_.n_active = 0;
+  double moved = 0.0;  // largest change of a boundary node by the re-solve (m)
+  // One block per structure: an invader touches one structure only, so the
+  // structures' blocks do not couple.
   for (std::size_t k = 0; k < structures_.size(); ++k) {
+    report_.force[k] = Vec2::Zero();
     std::vector<std::size_t> ids;
     std::vector<Contact> mine;
     for (std::size_t j = 0; j < contacts_.size(); ++j)
@@ -145,10 +136,72 @@ void CoupledModel::step(double t, double dt) {
       lambda_[ids[q]] = sol.lambda[q];
       dx[ids[q]] = sol.particle_dx[q];
     }
+    std::vector<Vec2> before(s.n_boundary_nodes());
+    for (std::size_t n = 0; n < before.size(); ++n) before[n] = s.position(static_cast<int>(n));
     s.solve_step(t, dt, sol.loads);
+    for (std::size_t n = 0; n < before.size(); ++n)
+      moved = std::max(moved, (s.position(static_cast<int>(n)) - before[n]).norm());
     for (const NodalLoad& l : sol.loads) report_.force[k] += l.force;
     loads_[k] = std::move(sol.loads);
   }
+  return moved;
+}
+
+bool CoupledModel::merge_contacts(const std::vector<Contact>& found, const std::vector<Vec2>& x) {
+  // Contacts already in the set are refreshed against the structures' new
+  // trial state (their depth may now be negative: the block may release them).
+  std::vector<int> where(x.size(), -1);
+  for (std::size_t j = 0; j < contacts_.size(); ++j) {
+    Contact& c = contacts_[j];
+    where[c.particle] = static_cast<int>(j);
+    const Structure& s = *structure_ptrs_[c.structure];
+    const Overlap o = overlap(x[c.particle], s.position(c.node_a), s.position(c.node_b));
+    c.eta = o.eta;
+    c.normal = o.normal;
+    c.depth = o.depth;
+  }
+  bool added = false;
+  for (const Contact& f : found) {
+    if (where[f.particle] >= 0) {
+      contacts_[where[f.particle]] = f;
+    } else {
+      contacts_.push_back(f);
+      added = true;
+    }
+  }
+  return added;
+}
+
+void CoupledModel::step(double t, double dt) {
+  ParticleSystem& fluid = *fluid_.particles;
+  // 1-2: trial states of both sides; the structures start from last step's
+  // contact loads, so the block only has to find the change.
+  fluid.begin_step(t, dt);
+  for (std::size_t k = 0; k < structures_.size(); ++k)
+    structures_[k].structure->solve_step(t, dt, loads_[k]);
+
+  // 3: invaders.
+  detector_.detect(structure_ptrs_, fluid, contacts_);
+  report_ = CouplingStepReport{};
+  report_.force.assign(structures_.size(), Vec2::Zero());
+  report_.n_invaders = static_cast<int>(contacts_.size());
+  for (const Contact& c : contacts_) report_.max_overlap = std::max(report_.max_overlap, c.depth);
+
+  // 4-5, in passes: the structure re-solved under the block's loads moves,
+  // and where loads were removed it can sweep over particles that were not
+  // invaders of the predictor state. Detect again against the new trial state
+  // and solve the block again with the union, until no new invader appears.
+  const auto& masses = fluid.masses();
+  std::vector<Vec2> dx;
+  std::vector<Contact> found;
+  for (int pass = 0;; ++pass) {
+    ++report_.contact_passes;
+    const double moved = solve_blocks(t, dt, masses, dx);
+    if (pass + 1 >= params_.contact_passes || moved <= detector_options_tolerance()) break;
+    detector_.detect(structure_ptrs_, fluid, found);
+    if (!merge_contacts(found, fluid.positions())) break;
+  }
+  report_.n_invaders = static_cast<int>(contacts_.size());
 
   // Residual overlap against the structures' final trial state (the
   // structure's nonlinear solve differs from its linear compliance).

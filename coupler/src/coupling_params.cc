@@ -40,8 +40,6 @@ RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
     const std::size_t n = list.elements().size();
     if (n < 3) wall.fail("vertices", "a polygon needs at least 3 vertices [x, y]");
     for (std::size_t k = 0; k < n; ++k) p.vertices.push_back(wall.vec2("vertices[" + std::to_string(k) + "]"));
-    if (polygon_signed_area(p.vertices) <= 0.0)
-      wall.fail("vertices", "list the vertices counter-clockwise (the signed area is not positive)");
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j) {
         if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a vertex
@@ -50,6 +48,8 @@ RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
           wall.fail("vertices", "the polygon crosses itself (edges " + std::to_string(i) + " and " +
                                     std::to_string(j) + ")");
       }
+    if (polygon_signed_area(p.vertices) <= 0.0)
+      wall.fail("vertices", "list the vertices counter-clockwise (the signed area is not positive)");
   }
   p.edge_length = wall.number("edge_length", std::numeric_limits<double>::infinity(),
                               Range::positive());
@@ -74,6 +74,7 @@ CouplingParams CouplingParams::read(const ConfigNode& section, const Tank& tank)
   CouplingParams p;
   p.active_set_max_iterations = section.integer("active_set_max_iterations", 20, 1, 1000);
   p.tunnelling_fraction = section.number("tunnelling_fraction", 0.25, Range::left_open(0.0, 1.0));
+  p.contact_passes = section.integer("contact_passes", 3, 1, 20);
   p.energy_budget = section.boolean("energy_budget", true);
   if (auto walls = section.optional_child("rigid_walls")) {
     for (const ConfigNode& w : walls->elements()) {

@@ -52,6 +52,9 @@ struct CouplingParams {
   /// speed plus boundary speed, times dt) below this fraction of the thinnest
   /// structure's thickness.
   double tunnelling_fraction = 0.25;
+  /// Detection + block passes per step (a structure re-solved under new
+  /// loads may sweep over particles that were not invaders before).
+  int contact_passes = 3;
   bool energy_budget = true;
   std::vector<RigidWallParams> rigid_walls;
 
@@ -79,7 +82,8 @@ struct CouplingStepReport {
   int n_active = 0;              ///< contacts with lambda > 0
   double max_overlap = 0.0;      ///< largest penetration depth before correction (m)
   double max_residual_overlap = 0.0;  ///< largest depth left after the final structure solve (m)
-  int active_set_iterations = 0; ///< summed over structures
+  int active_set_iterations = 0; ///< summed over structures and passes
+  int contact_passes = 0;        ///< detection + block passes this step
   std::vector<Vec2> force;       ///< total contact force on each structure (N/m)
 };
 
@@ -120,6 +124,12 @@ class CoupledModel final : public Model {
 
  private:
   void set_barriers();
+  double detector_options_tolerance() const;
+  /// Blocks of all structures for contacts_, structures re-solved under the
+  /// new loads; returns the largest boundary-node move of the re-solves (m).
+  double solve_blocks(double t, double dt, const std::vector<double>& masses, std::vector<Vec2>& dx);
+  /// Adds newly found invaders to contacts_ and refreshes the others; true if any was new.
+  bool merge_contacts(const std::vector<Contact>& found, const std::vector<Vec2>& x);
 
   FluidPart fluid_;
   std::vector<StructurePart> structures_;

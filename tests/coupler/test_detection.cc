@@ -1,0 +1,166 @@
+// Detection: grid broad phase against brute force on random data, corners,
+// tunnelling through a thin plate, far particles cost nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "fakes.h"
+#include "seiche/coupler/detection.h"
+#include "seiche/coupler/rigid_wall.h"
+
+using namespace seiche;
+using namespace seiche::coupling;
+using seiche::coupling::testing::ScriptedParticles;
+using seiche::coupling::testing::ScriptedStructure;
+
+namespace {
+
+// Counter-clockwise boundary of a w x h rectangle at `corner`, with nx edges
+// along the horizontal sides and ny along the vertical ones.
+std::vector<Vec2> plate_outline(const Vec2& corner, double w, double h, int nx, int ny) {
+  std::vector<Vec2> p;
+  for (int i = 0; i < nx; ++i) p.push_back(corner + Vec2(w * i / nx, 0.0));
+  for (int j = 0; j < ny; ++j) p.push_back(corner + Vec2(w, h * j / ny));
+  for (int i = nx; i > 0; --i) p.push_back(corner + Vec2(w * i / nx, h));
+  for (int j = ny; j > 0; --j) p.push_back(corner + Vec2(0.0, h * j / ny));
+  return p;
+}
+
+ScriptedParticles one_particle(const Vec2& from, const Vec2& to) {
+  ScriptedParticles ps;
+  ps.add(to, Vec2::Zero(), 1e-3);
+  ps.x_old[0] = from;
+  return ps;
+}
+
+}  // namespace
+
+TEST(Detection, GridEqualsBruteForceOnRandomData) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // A vertical 3 mm x 100 mm plate standing at x = 0.1, bending over the step
+  // (tip moves up to 2 mm), and a rigid wedge moving through the scene.
+  ScriptedStructure plate(plate_outline(Vec2(0.1, 0.0), 0.003, 0.1, 2, 40));
+  for (std::size_t k = 0; k < plate.x_new.size(); ++k) {
+    const double y = plate.x_old[k].y();
+    plate.x_old[k].x() += 0.001 * (y / 0.1) * (y / 0.1);
+    plate.x_new[k].x() += 0.003 * (y / 0.1) * (y / 0.1);
+  }
+  ScriptedStructure wedge({{0.15, 0.02}, {0.2, 0.02}, {0.17, 0.06}});
+  wedge.label = "wedge";
+  for (auto& x : wedge.x_new) x += Vec2(0.001, -0.0015);
+  ScriptedParticles ps;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 x0(0.08 + 0.14 * u(rng), -0.005 + 0.12 * u(rng));
+    const double r = 0.0015 * u(rng), phi = 2 * M_PI * u(rng);
+    ps.add(x0 + r * Vec2(std::cos(phi), std::sin(phi)), Vec2::Zero(), 1e-3);
+    ps.x_old.back() = x0;
+  }
+  const std::vector<const Structure*> structures{&plate, &wedge};
+  ContactDetector detector;
+  std::vector<Contact> fast;
+  detector.detect(structures, ps, fast);
+  const auto slow = detect_brute_force(structures, ps);
+  ASSERT_EQ(fast.size(), slow.size());
+  int n_inside_only = 0, n_on_wedge = 0;
+  for (std::size_t k = 0; k < fast.size(); ++k) {
+    EXPECT_TRUE(fast[k] == slow[k]) << "contact " << k << " particle " << fast[k].particle;
+    EXPECT_EQ(fast[k].eta, slow[k].eta);
+    EXPECT_EQ(fast[k].depth, slow[k].depth);
+    if (fast[k].s > 1.0) ++n_inside_only;
+    if (fast[k].structure == 1) ++n_on_wedge;
+  }
+  // The data exercise both structures and both kinds of invader.
+  EXPECT_GT(fast.size(), 100u);
+  EXPECT_GT(n_on_wedge, 10);
+  EXPECT_GT(n_inside_only, 10);
+  // Particles away from both structures were not tested against any edge.
+  EXPECT_LT(detector.stats().n_in_boxes, static_cast<std::size_t>(n) / 2);
+}
+
+TEST(Detection, FarParticlesCostNothing) {
+  RigidWall wall("plate", RigidWall::rectangle(Vec2(0.1, 0.0), Vec2(0.003, 0.1)));
+  wall.solve_step(0.0, 1e-4, {});
+  ScriptedParticles ps;
+  for (int i = 0; i < 1000; ++i) ps.add(Vec2(0.2 + 1e-4 * i, 0.05), Vec2::Zero(), 1e-3);
+  ContactDetector detector;
+  std::vector<Contact> contacts;
+  detector.detect({&wall}, ps, contacts);
+  EXPECT_TRUE(contacts.empty());
+  EXPECT_EQ(detector.stats().n_in_boxes, 0u);
+  EXPECT_EQ(detector.stats().n_pair_tests, 0u);
+}
+
+TEST(Detection, CornerEntryGetsOneContactOnTheCrossedEdge) {
+  // 10 mm square; edges 0 bottom, 1 right, 2 top, 3 left.
+  ScriptedStructure square({{0.0, 0.0}, {0.01, 0.0}, {0.01, 0.01}, {0.0, 0.01}});
+  ContactDetector detector;
+  std::vector<Contact> contacts;
+  // Enters through the right edge near the top-right corner and ends nearer
+  // the top edge: the contact is on the right edge, the one it crossed.
+  auto ps = one_particle(Vec2(0.0110, 0.01005), Vec2(0.0098, 0.00995));
+  detector.detect({&square}, ps, contacts);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].edge, 1);
+  EXPECT_NEAR(contacts[0].normal.x(), 1.0, 1e-15);
+  EXPECT_NEAR(contacts[0].depth, 0.0002, 1e-15);
+  // The mirror path enters through the top edge.
+  ps = one_particle(Vec2(0.01005, 0.0110), Vec2(0.00995, 0.0098));
+  detector.detect({&square}, ps, contacts);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].edge, 2);
+  // Exactly through the vertex, diagonally: both edges are hit at the same
+  // time with the same approach speed; one contact, on the lower edge index.
+  ps = one_particle(Vec2(0.0105, 0.0105), Vec2(0.0095, 0.0095));
+  detector.detect({&square}, ps, contacts);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].edge, 1);
+  // Through the vertex but steeper: the top edge is approached faster.
+  ps = one_particle(Vec2(0.0101, 0.0110), Vec2(0.0099, 0.0090));
+  detector.detect({&square}, ps, contacts);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].edge, 2);
+  EXPECT_EQ(detect_brute_force({&square}, ps), contacts);
+}
+
+TEST(Detection, NoTunnellingThroughAThinPlate) {
+  // 3 mm plate; a particle moving 8 mm in one step ends beyond it, yet the
+  // swept test finds the entry face and the depth to close is 6 mm.
+  RigidWall plate("plate", RigidWall::rectangle(Vec2(0.1, 0.0), Vec2(0.003, 0.1)));
+  plate.solve_step(0.0, 1e-3, {});
+  ContactDetector detector;
+  std::vector<Contact> contacts;
+  for (double angle_deg : {0.0, 20.0, -45.0, 70.0}) {
+    const double a = angle_deg * M_PI / 180.0;
+    const Vec2 from = Vec2(0.098, 0.05);
+    const Vec2 to = from + 0.008 / std::cos(a) * Vec2(std::cos(a), std::sin(a));
+    auto ps = one_particle(from, to);
+    detector.detect({&plate}, ps, contacts);
+    ASSERT_EQ(contacts.size(), 1u) << angle_deg;
+    EXPECT_NEAR(contacts[0].normal.x(), -1.0, 1e-15) << angle_deg;
+    EXPECT_NEAR(contacts[0].depth, to.x() - 0.1, 1e-14) << angle_deg;
+  }
+}
+
+TEST(Detection, MovingPlateSweepsOverParticles) {
+  // The plate moves 5 mm to the right in one step over particles at rest.
+  RigidMotion motion;
+  motion.type = RigidMotion::Type::sine;
+  motion.amplitude = Vec2(0.005, 0.0);
+  motion.frequency = 0.25;  // quarter period = 1 s: d(1) = A
+  RigidWall plate("plate", RigidWall::rectangle(Vec2(0.1, 0.0), Vec2(0.003, 0.1)), motion);
+  plate.solve_step(0.0, 1.0, {});
+  ScriptedParticles ps;
+  ps.add(Vec2(0.105, 0.05), Vec2::Zero(), 1e-3);   // swept over: ends on the left face, 3 mm behind the right one
+  ps.add(Vec2(0.1065, 0.05), Vec2::Zero(), 1e-3);  // ends inside
+  ps.add(Vec2(0.112, 0.05), Vec2::Zero(), 1e-3);   // not reached
+  ContactDetector detector;
+  std::vector<Contact> contacts;
+  detector.detect({&plate}, ps, contacts);
+  ASSERT_EQ(contacts.size(), 2u);
+  for (const Contact& c : contacts) EXPECT_NEAR(c.normal.x(), 1.0, 1e-15);  // the right face
+  EXPECT_NEAR(contacts[0].depth, 0.108 - 0.105, 1e-14);
+  EXPECT_NEAR(contacts[1].depth, 0.108 - 0.1065, 1e-14);
+}
