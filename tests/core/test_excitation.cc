@@ -2,6 +2,7 @@
 // consistency by independent numerical integration for every type, the PEER
 // AT2 reader on the El Centro record, scaling, and malformed inputs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -99,8 +100,20 @@ MakrisBlackPulse pulse(MakrisBlackPulse::Type type, int n = 1) {
   return MakrisBlackPulse(p);
 }
 
+// Small input files live in a folder of this process (ctest runs tests in
+// parallel processes), removed when the process ends.
+struct ScratchDir {
+  std::filesystem::path path = std::filesystem::temp_directory_path() /
+                               ("seiche_test_excitation_" + std::to_string(::getpid()));
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
 std::string write_file(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "seiche_test_excitation";
+  static ScratchDir scratch;
+  const auto& dir = scratch.path;
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << text;
