@@ -403,6 +403,7 @@ std::vector<double> baseline_correct(const std::vector<double>& time,
   } else {
     c = g.ldlt().solve(rhs);
   }
+  SEICHE_CHECK(c.allFinite(), "baseline fit is singular (too few samples for its order)");
   std::vector<double> out = acceleration;
   for (int j = 0; j < m; ++j)
     for (std::size_t i = 0; i < n; ++i) out[i] -= c(j) * basis_a[j][i];
@@ -610,6 +611,10 @@ std::shared_ptr<const Excitation> make_sampled(const ConfigNode& s, const std::s
       // so it is the default whenever the order allows the two constraints.
       const bool rest = s.choice("baseline_end", {"free", "rest"}, order >= 3 ? "rest" : "free") == "rest";
       if (rest && order < 3) s.fail("baseline_order", "baseline_end: rest needs baseline_order >= 3");
+      if (static_cast<int>(time.size()) < 2 * order)
+        s.fail("baseline_order", "the window holds " + std::to_string(time.size()) +
+                                     " samples; a baseline of this order needs at least " +
+                                     std::to_string(2 * order));
       accel = baseline_correct(time, accel, order, rest);
       note << "baseline: polynomial displacement of degree " << order << " removed"
            << (rest ? " (ends at rest)" : "");

@@ -504,6 +504,8 @@ TEST(ExcitationConfig, RejectsBadKeysAndValues) {
   EXPECT_NE(build_error(rec + "baseline_order: 2, baseline_end: rest}\n", elcentro_dir()).find("baseline_order"),
             std::string::npos);
   EXPECT_EQ(build_error(rec + "baseline_order: 2}\n", elcentro_dir()), "");  // defaults to a free end
+  EXPECT_NE(build_error(rec + "start: 1.0, end: 1.1, baseline_order: 5}\n", elcentro_dir()).find("needs at least 10"),
+            std::string::npos);
   EXPECT_NE(build_error(rec + "smoothing: 0.1}\n", elcentro_dir()).find("smoothing"), std::string::npos);
   EXPECT_EQ(build_error("excitation: {type: pulse_c, amplitude: 1.57, period: 0.6, n: 2, start: 0.1}\n"), "");
 }
