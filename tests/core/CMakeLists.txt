@@ -6,3 +6,10 @@ endif()
 
 # The HDF5 run writer (links seiche_io and HDF5).
 seiche_add_gtest(io_tests SOURCES io_test_run_writer.cc LIBS seiche_io PkgConfig::SEICHE_HDF5 LABELS unit)
+
+# tools/plot.py on synthetic run files (Debian's /usr/bin/python3 with
+# python3-matplotlib and python3-h5py; about 8 s).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME plot_tool COMMAND sh ${PROJECT_SOURCE_DIR}/tools/test_plot.sh)
+  set_tests_properties(plot_tool PROPERTIES LABELS component TIMEOUT 120)
+endif()
