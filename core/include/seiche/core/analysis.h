@@ -61,7 +61,8 @@ std::optional<double> first_period_from_peaks(const std::vector<double>& t, cons
 /// dropped). With amplitudes x_0 .. x_m, delta is the slope of a least-squares
 /// line through ln x_k against k (for m = 1 it is ln(x_0 / x_1)), and
 /// zeta = delta / sqrt(4 pi^2 + delta^2). `max_cycles` > 0 limits m.
-/// Needs two peaks.
+/// Needs two peaks. On a noisy signal set `options.min_prominence` (e.g. a few
+/// percent of the first amplitude) so that ripple is not taken for cycles.
 std::optional<double> damping_ratio_log_decrement(const std::vector<double>& t, const std::vector<double>& y,
                                                   double level = 0.0, const PeakOptions& options = {},
                                                   int max_cycles = 0);
