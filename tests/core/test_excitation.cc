@@ -379,9 +379,13 @@ TEST(Record, BaselineChoicesOnElCentro) {
   // The correction leaves the strong-motion part alone: peak ground
   // displacement 107 mm at 2.6 s for the record scaled to 1.57 m/s^2 (Chopra's
   // 0.213 m for the unscaled record, times 1.57 / 3.127, is 0.107 m).
-  double pgd = 0.0;
-  for (double t = 0.0; t < t_end; t += 0.005) pgd = std::max(pgd, std::abs(dflt->displacement(t)));
+  double pgd = 0.0, pgv = 0.0;
+  for (double t = 0.0; t < t_end; t += 0.001) {
+    pgd = std::max(pgd, std::abs(dflt->displacement(t)));
+    pgv = std::max(pgv, std::abs(dflt->velocity(t)));
+  }
   EXPECT_NEAR(pgd, 0.107, 0.002);
+  EXPECT_NEAR(pgv, 0.182, 0.001);  // at 1.57 s
   EXPECT_NEAR(std::abs(none->displacement(2.6)), std::abs(dflt->displacement(2.6)), 0.002);
 }
 
