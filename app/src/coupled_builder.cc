@@ -1,0 +1,38 @@
+#include "coupled_builder.h"
+
+#include "seiche/coupler/coupled_model.h"
+#include "seiche/fluid/fluid_model.h"
+#include "seiche/solid/solid.h"
+
+namespace seiche::app {
+
+namespace {
+
+// The closed outline of a structure, in boundary-edge order (counter-clockwise).
+std::vector<Vec2> outline(const coupling::Structure& s) {
+  std::vector<Vec2> polygon;
+  for (const auto& e : s.boundary_edges()) polygon.push_back(s.position(e.a));
+  return polygon;
+}
+
+}  // namespace
+
+std::shared_ptr<Model> build_coupled(const ConfigNode* solid, const ConfigNode* fluid, const ConfigNode* coupling,
+                                     const SceneCommon& common) {
+  const coupling::CouplingParams params =
+      coupling ? coupling::CouplingParams::read(*coupling, common.tank) : coupling::CouplingParams{};
+  std::vector<coupling::StructurePart> parts;
+  std::vector<std::vector<Vec2>> polygons;
+  if (solid) {
+    for (const auto& plate : solid::build_plates(*solid, common)) {
+      polygons.push_back(outline(*plate));
+      parts.push_back({plate, plate});
+    }
+  }
+  for (const auto& wall : params.rigid_walls) polygons.push_back(wall.vertices);
+  const auto water = fluid::build_fluid(*fluid, common, polygons);
+  return std::make_shared<coupling::CoupledModel>(coupling::FluidPart{water, water}, std::move(parts), params,
+                                                  common.body_force);
+}
+
+}  // namespace seiche::app

@@ -1,0 +1,129 @@
+// seiche command line. The one place that catches: exit 0 success, 2 bad
+// input (scene or command line), 1 run failure.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "runner.h"
+#include "scene.h"
+#include "seiche/core/errors.h"
+#include "seiche/core/output.h"
+
+namespace {
+
+const char* kUsage =
+    "seiche " SEICHE_VERSION " - SPH water coupled to a deal.II plate through contact mechanics\n"
+    "\n"
+    "usage:\n"
+    "  seiche run SCENE.yaml --output DIR [--set key.path=value ...] [--quiet]\n"
+    "      run the scene; writes DIR/run.h5 and XDMF sidecars for field snapshots\n"
+    "  seiche check SCENE.yaml [--set key.path=value ...]\n"
+    "      validate the scene and print it as resolved, with derived numbers\n"
+    "  seiche plot RUN.h5 [RUN2.h5 ...] [--output DIR]\n"
+    "      PNG figures from run files (tools/plot.py, Debian's python3-matplotlib)\n"
+    "  seiche --help | --version\n"
+    "\n"
+    "--set overrides any scene value by its YAML path, e.g.\n"
+    "  --set time.end=0.5 --set solid.plates[0].elements=[8,80]\n"
+    "exit codes: 0 success, 2 bad input, 1 run failure\n";
+
+struct Args {
+  std::string command;
+  std::vector<std::string> files;
+  std::string output;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  std::vector<std::string> v(argv + 1, argv + argc);
+  if (v.empty()) throw seiche::InputError("no command given\n\n" + std::string(kUsage));
+  a.command = v[0];
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const std::string& s = v[i];
+    const auto value = [&](const std::string& flag) {
+      if (i + 1 >= v.size()) throw seiche::InputError(flag + " needs a value");
+      return v[++i];
+    };
+    if (s == "--output" || s == "-o") a.output = value(s);
+    else if (s == "--set") a.overrides.push_back(value(s));
+    else if (s.rfind("--set=", 0) == 0) a.overrides.push_back(s.substr(6));
+    else if (s == "--quiet" || s == "-q") a.quiet = true;
+    else if (!s.empty() && s[0] == '-') throw seiche::InputError("unknown option '" + s + "'\n\n" + kUsage);
+    else a.files.push_back(s);
+  }
+  return a;
+}
+
+void print_check(const seiche::app::Scene& scene) {
+  std::cout << "# scene '" << scene.common.name << "' (" << scene.kind << "), as resolved:\n"
+            << scene.root.resolved_yaml() << "\n# derived\n";
+  std::cout << "tank: " << scene.common.tank.length << " m x " << scene.common.tank.height << " m\n";
+  std::cout << "excitation: " << scene.common.body_force.excitation->describe() << "\n";
+  scene.model->describe(std::cout);
+  bool fixed = false;
+  const double dt = seiche::app::initial_dt(scene, fixed);
+  std::cout << "time step: " << dt << " s (" << (fixed ? "fixed" : "automatic, at start") << ")\n";
+  std::cout << "end time: " << scene.common.t_end << " s, number of steps: "
+            << static_cast<long>(std::ceil(scene.common.t_end / dt - 1e-9)) << (fixed ? "" : " (estimate)") << "\n";
+}
+
+int plot(const Args& a) {
+  if (a.files.empty()) throw seiche::InputError("plot: give one or more run.h5 files");
+  namespace fs = std::filesystem;
+  const fs::path exe = fs::canonical("/proc/self/exe");
+  std::vector<fs::path> candidates = {exe.parent_path() / "../../tools/plot.py", exe.parent_path() / "../share/seiche/plot.py"};
+  std::string script;
+  for (const auto& c : candidates)
+    if (fs::exists(c)) script = fs::canonical(c).string();
+  if (script.empty()) throw seiche::RunError("plot: cannot find tools/plot.py next to the seiche build");
+  std::string cmd = "/usr/bin/python3 '" + script + "'";
+  for (const auto& f : a.files) cmd += " '" + f + "'";
+  if (!a.output.empty()) cmd += " --output '" + a.output + "'";
+  const int rc = std::system(cmd.c_str());
+  return rc == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
+                      std::string(argv[1]) == "help")) {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (argc >= 2 && std::string(argv[1]) == "--version") {
+      std::cout << "seiche " << SEICHE_VERSION << " (git " << seiche::git_revision() << ", HDF5 "
+                << seiche::hdf5_version() << ", deal.II " << seiche::app::dealii_version() << ")\n";
+      return 0;
+    }
+    const Args a = parse_args(argc, argv);
+    if (a.command == "plot") return plot(a);
+    if (a.command != "run" && a.command != "check")
+      throw seiche::InputError("unknown command '" + a.command + "'\n\n" + kUsage);
+    if (a.files.size() != 1) throw seiche::InputError(a.command + ": give exactly one scene file");
+    if (a.command == "run" && a.output.empty()) throw seiche::InputError("run: --output DIR is required");
+    seiche::app::Scene scene = seiche::app::load_scene(a.files[0], a.overrides);
+    if (a.command == "check") {
+      print_check(scene);
+      return 0;
+    }
+    bool fixed = false;
+    seiche::app::initial_dt(scene, fixed);  // reject a bad dt before writing anything
+    seiche::app::run_scene(scene, {a.output, a.quiet});
+    return 0;
+  } catch (const seiche::InputError& e) {
+    std::cerr << "seiche: error: " << e.what() << "\n";
+    return 2;
+  } catch (const seiche::RunError& e) {
+    std::cerr << "\nseiche: run failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "\nseiche: run failed: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,183 @@
+#include "runner.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include "seiche/core/errors.h"
+#include "seiche/core/output.h"
+
+namespace seiche::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string clock_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "--:--:--";
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+// Progress on stderr: simulated time, steps per second, time left. On a
+// terminal one line is rewritten; otherwise a line every 10 s.
+class Progress {
+ public:
+  Progress(double t_end, bool quiet) : t_end_(t_end), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
+  void update(double t, long step, bool force = false) {
+    if (quiet_) return;
+    const auto now = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (!force && (elapsed < 2.0 || since < (tty_ ? 0.5 : 10.0))) return;
+    const double rate = (step - last_step_) / std::max(since, 1e-9);
+    const double sim_rate = (t - last_t_) / std::max(since, 1e-9);
+    const double left = sim_rate > 0 ? (t_end_ - t) / sim_rate : INFINITY;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "t = %.4f / %.4f s  step %ld  %.0f steps/s  elapsed %s  left %s", t, t_end_,
+                  step, rate, clock_text(elapsed).c_str(), clock_text(left).c_str());
+    std::cerr << (tty_ ? "\r" : "") << buf << (tty_ ? "   " : "\n") << std::flush;
+    printed_ = true;
+    last_ = now;
+    last_step_ = step;
+    last_t_ = t;
+  }
+  void done() {
+    if (!quiet_ && printed_ && tty_) std::cerr << "\n";
+  }
+
+ private:
+  double t_end_;
+  bool quiet_;
+  bool tty_;
+  bool printed_ = false;
+  Clock::time_point start_ = Clock::now();
+  Clock::time_point last_ = Clock::now();
+  long last_step_ = 0;
+  double last_t_ = 0.0;
+};
+
+void record_row(RunWriter& writer, const Scene& scene, double t) {
+  writer.begin_row(t);
+  if (scene.has_excitation) {
+    const Excitation& e = *scene.common.body_force.excitation;
+    writer.put("table_acceleration", "m/s^2", e.acceleration(t));
+    writer.put("table_velocity", "m/s", e.velocity(t));
+    writer.put("table_displacement", "m", e.displacement(t));
+  }
+  scene.model->record(writer);
+  writer.end_row();
+}
+
+// Derived results go to /meta and to the terminal.
+class ReportingMeta final : public MetaSink {
+ public:
+  explicit ReportingMeta(RunWriter& w) : w_(w) {}
+  void put(const std::string& key, double value, const std::string& units) override {
+    w_.put(key, value, units);
+    std::cout << key << " = " << value << (units.empty() || units == "1" ? "" : " " + units) << "\n";
+  }
+  void put_text(const std::string& key, const std::string& value) override {
+    w_.put_text(key, value);
+    std::cout << key << " = " << value << "\n";
+  }
+
+ private:
+  RunWriter& w_;
+};
+
+}  // namespace
+
+double initial_dt(const Scene& scene, bool& fixed) {
+  const double limit = scene.model->stable_dt();
+  fixed = scene.common.dt > 0.0;
+  if (fixed) {
+    if (scene.common.dt > limit * (1.0 + 1e-12)) {
+      std::ostringstream os;
+      os << "time.dt: value " << scene.common.dt << " exceeds the stable time step " << limit
+         << " s of this scene; allowed: (0, " << limit << "], or 0 for automatic";
+      throw InputError(scene.root.where() + ": " + os.str());
+    }
+    return scene.common.dt;
+  }
+  if (!std::isfinite(limit))
+    throw InputError(scene.root.where() + ": time.dt: this scene sets no stable time step limit (" + scene.kind +
+                     "); give time.dt > 0");
+  return scene.common.dt_safety * limit;
+}
+
+void run_scene(Scene& scene, const RunOptions& options) {
+  bool fixed = false;
+  double dt = initial_dt(scene, fixed);
+  RunWriter writer(options.output_dir, scene.root.resolved_yaml(), scene.output.flush_interval_s);
+  if (!dealii_version().empty()) writer.put_text("dealii_version", dealii_version());
+  writer.put_text("scene_kind", scene.kind);
+  Model& model = *scene.model;
+  const double t_end = scene.common.t_end;
+  const auto wall_start = Clock::now();
+
+  double t = 0.0;
+  long step = 0;
+  double next_series = 0.0;
+  double next_snapshot = 0.0;
+  const double eps = 1e-12 * t_end;
+  const auto maybe_output = [&](bool last) {
+    if (t >= next_series - eps || last) {
+      record_row(writer, scene, t);
+      next_series = t + scene.output.timeseries_interval;
+    }
+    if (scene.output.snapshot_interval > 0.0 && (t >= next_snapshot - eps || (last && t > next_snapshot - 0.5 * scene.output.snapshot_interval))) {
+      writer.snapshot(model.snapshots(), t);
+      next_snapshot += scene.output.snapshot_interval;
+      while (next_snapshot <= t + eps) next_snapshot += scene.output.snapshot_interval;
+    }
+  };
+
+  Progress progress(t_end, options.quiet);
+  try {
+    maybe_output(false);
+    while (t < t_end - eps) {
+      if (!fixed) dt = scene.common.dt_safety * model.stable_dt();
+      if (!(dt > 0.0) || !std::isfinite(dt))
+        throw RunError("the stable time step became " + std::to_string(dt) + " s", "time loop", t);
+      const double h = std::min(dt, t_end - t);
+      model.step(t, h);
+      t = (t_end - (t + h) < eps) ? t_end : t + h;
+      ++step;
+      maybe_output(t >= t_end - eps);
+      progress.update(t, step);
+    }
+  } catch (const RunError& e) {
+    progress.done();
+    writer.put_text("status", std::string("failed: ") + e.what());
+    writer.flush();
+    try {
+      ReportingMeta meta(writer);
+      model.finish(meta, writer.times(), writer.series());
+    } catch (...) {
+    }
+    throw;
+  }
+  progress.update(t, step, true);
+  progress.done();
+  const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  writer.put("n_steps", static_cast<double>(step), "1");
+  writer.put("wall_time_loop_s", wall, "s");
+  writer.put("wall_seconds_per_simulated_second", wall / t_end, "1");
+  ReportingMeta meta(writer);
+  model.finish(meta, writer.times(), writer.series());
+  writer.put_text("status", "completed");
+  writer.flush();
+  if (!options.quiet)
+    std::cerr << "completed " << step << " steps to t = " << t << " s in " << clock_text(wall) << " ("
+              << (wall > 0 ? step / wall : 0.0) << " steps/s); output " << writer.file_path() << "\n";
+}
+
+}  // namespace seiche::app

@@ -1,0 +1,79 @@
+#include "scene.h"
+
+#include <filesystem>
+
+#include "seiche/core/errors.h"
+#include "seiche/core/excitation.h"
+#include "coupled_builder.h"
+#include "seiche/fluid/fluid_model.h"
+#include "seiche/solid/solid.h"
+
+namespace seiche::app {
+
+namespace {
+
+SceneCommon read_common(const ConfigNode& root, const std::string& file) {
+  SceneCommon c;
+  c.name = root.text("name");
+  c.scene_dir = std::filesystem::path(file).parent_path().string();
+  if (c.scene_dir.empty()) c.scene_dir = ".";
+  const ConfigNode time = root.child("time");
+  c.t_end = time.number("end", Range::positive());
+  c.dt = time.number("dt", 0.0, Range::non_negative());
+  c.dt_safety = time.number("dt_factor", 1.0, Range::left_open(0.0, 1.0));
+  c.body_force.gravity = root.vec2("gravity", Vec2(0.0, -9.81));
+  const ConfigNode tank = root.child("tank");
+  c.tank.length = tank.number("length", Range::positive());
+  c.tank.height = tank.number("height", Range::positive());
+  return c;
+}
+
+OutputSettings read_output(const ConfigNode& root, double t_end) {
+  OutputSettings o;
+  if (auto out = root.optional_child("output")) {
+    o.timeseries_interval = out->number("timeseries_interval", 0.0, Range::closed(0.0, t_end));
+    o.snapshot_interval = out->number("snapshot_interval", 0.05, Range::non_negative());
+    o.flush_interval_s = out->number("flush_interval_s", 5.0, Range::positive());
+  }
+  return o;
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& file, const std::vector<std::string>& overrides) {
+  Scene s{ConfigNode::load_file(file, overrides), {}, {}, false, "", nullptr};
+  const ConfigNode& root = s.root;
+  s.common = read_common(root, file);
+  s.output = read_output(root, s.common.t_end);
+  if (auto ex = root.optional_child("excitation")) {
+    s.common.body_force.excitation = make_excitation(*ex, s.common.scene_dir);
+    s.has_excitation = true;
+  }
+  const auto solid = root.optional_child("solid");
+  const auto fluid = root.optional_child("fluid");
+  const auto coupling = root.optional_child("coupling");
+  if (solid && !fluid) {
+    if (coupling) root.fail("coupling", "a coupling section needs both a solid and a fluid section");
+    s.kind = "dry solid";
+    s.model = solid::build_dry_model(*solid, s.common);
+  } else if (fluid && !solid) {
+    if (coupling) {
+      s.kind = "coupled (fluid and rigid structures)";
+      s.model = build_coupled(nullptr, &*fluid, &*coupling, s.common);
+    } else {
+      s.kind = "fluid";
+      s.model = fluid::build_fluid(*fluid, s.common);
+    }
+  } else if (fluid && solid) {
+    s.kind = "coupled";
+    s.model = build_coupled(&*solid, &*fluid, coupling ? &*coupling : nullptr, s.common);
+  } else {
+    root.fail("the scene needs a solid section, a fluid section or both");
+  }
+  root.check_no_unknown_keys();
+  return s;
+}
+
+std::string dealii_version() { return SEICHE_DEALII_VERSION; }
+
+}  // namespace seiche::app
