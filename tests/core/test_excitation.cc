@@ -409,6 +409,7 @@ TEST(Record, WindowDelayAndResampling) {
   // Refining by interpolation keeps the peak; coarsening averages it down.
   EXPECT_NEAR(f.peak_acceleration(), 0.3188 * standard_gravity, 1e-3);
   EXPECT_LT(k.peak_acceleration(), f.peak_acceleration());
+  EXPECT_NEAR(k.peak_acceleration(), 2.684, 1e-3);  // docs/excitations.md quotes it
   expect_consistent(*coarse, 0.0, 31.2, k.sample_times(), 1e-12, 1e-12, 2);
 }
 
