@@ -2,6 +2,7 @@
 #include "seiche/coupler/coupled_model.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <ostream>
@@ -10,6 +11,20 @@
 #include "seiche/coupler/geometry.h"
 
 namespace seiche::coupling {
+
+namespace {
+// Adds the wall time of its scope to a counter.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& sink) : sink_(sink), t0_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+ private:
+  double& sink_;
+  std::chrono::steady_clock::time_point t0_;
+};
+}  // namespace
 
 double boundary_thickness(const Structure& s) {
   const std::size_t n = s.n_boundary_nodes();
@@ -126,6 +141,7 @@ double CoupledModel::solve_blocks(double t, double dt, const std::vector<double>
     opts.max_active_set_iterations = params_.active_set_max_iterations;
     BlockSolution sol;
     try {
+      ScopedTimer timer(timing_.block);
       sol = solve_invader_block(mine, masses, dt, s, loads_[k], opts);
     } catch (const RunError& e) {
       throw RunError(e.what(), "coupler, structure " + s.name(), t);
@@ -138,7 +154,10 @@ double CoupledModel::solve_blocks(double t, double dt, const std::vector<double>
     }
     std::vector<Vec2> before(s.n_boundary_nodes());
     for (std::size_t n = 0; n < before.size(); ++n) before[n] = s.position(static_cast<int>(n));
-    s.solve_step(t, dt, sol.loads);
+    {
+      ScopedTimer timer(timing_.structure);
+      s.solve_step(t, dt, sol.loads);
+    }
     for (std::size_t n = 0; n < before.size(); ++n)
       moved = std::max(moved, (s.position(static_cast<int>(n)) - before[n]).norm());
     for (const NodalLoad& l : sol.loads) report_.force[k] += l.force;
@@ -176,12 +195,23 @@ void CoupledModel::step(double t, double dt) {
   ParticleSystem& fluid = *fluid_.particles;
   // 1-2: trial states of both sides; the structures start from last step's
   // contact loads, so the block only has to find the change.
-  fluid.begin_step(t, dt);
-  for (std::size_t k = 0; k < structures_.size(); ++k)
-    structures_[k].structure->solve_step(t, dt, loads_[k]);
+  {
+    ScopedTimer timer(timing_.fluid);
+    fluid.begin_step(t, dt);
+  }
+  {
+    ScopedTimer timer(timing_.structure);
+    for (std::size_t k = 0; k < structures_.size(); ++k)
+      structures_[k].structure->solve_step(t, dt, loads_[k]);
+  }
+  const auto t_other = std::chrono::steady_clock::now();
+  const double t_parts = timing_.structure + timing_.block + timing_.detection;
 
   // 3: invaders.
-  detector_.detect(structure_ptrs_, fluid, contacts_);
+  {
+    ScopedTimer timer(timing_.detection);
+    detector_.detect(structure_ptrs_, fluid, contacts_);
+  }
   report_ = CouplingStepReport{};
   report_.force.assign(structures_.size(), Vec2::Zero());
   report_.n_invaders = static_cast<int>(contacts_.size());
@@ -198,7 +228,10 @@ void CoupledModel::step(double t, double dt) {
     ++report_.contact_passes;
     const double moved = solve_blocks(t, dt, masses, dx);
     if (pass + 1 >= params_.contact_passes || moved <= detector_options_tolerance()) break;
-    detector_.detect(structure_ptrs_, fluid, found);
+    {
+      ScopedTimer timer(timing_.detection);
+      detector_.detect(structure_ptrs_, fluid, found);
+    }
     if (!merge_contacts(found, fluid.positions())) break;
   }
   report_.n_invaders = static_cast<int>(contacts_.size());
@@ -253,8 +286,16 @@ void CoupledModel::step(double t, double dt) {
   }
 
   // 7: accept, barriers at the new boundary, final kick.
-  for (auto& p : structures_) p.structure->accept_step();
+  {
+    ScopedTimer timer(timing_.structure);
+    for (auto& p : structures_) p.structure->accept_step();
+  }
   set_barriers();
+  // Everything since the structures' first solve that is not detection,
+  // block or structure time is the coupler's bookkeeping.
+  const double t_since = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_other).count();
+  timing_.other += t_since - (timing_.structure + timing_.block + timing_.detection - t_parts);
+  ScopedTimer timer(timing_.fluid);
   fluid.end_step(t, dt);
 }
 

@@ -119,6 +119,15 @@ class CoupledModel final : public Model {
     double work_contact_structures = 0.0;///< of the contact loads on the structures
   };
   const EnergyBudget& energy() const { return energy_; }
+  /// Wall-clock seconds spent since construction, by part of the step.
+  struct Timing {
+    double fluid = 0.0;       ///< begin_step + end_step of the particle system
+    double structure = 0.0;   ///< solve_step + accept_step of the structures
+    double detection = 0.0;   ///< ContactDetector::detect (all passes)
+    double block = 0.0;       ///< invader blocks (including the compliance calls)
+    double other = 0.0;       ///< corrections, energy budget, barriers
+  };
+  const Timing& timing() const { return timing_; }
   /// Kinetic energy of the water (J/m), from the particle system.
   double kinetic_energy_fluid() const;
 
@@ -143,6 +152,7 @@ class CoupledModel final : public Model {
   std::vector<double> lambda_;
   CouplingStepReport report_;
   EnergyBudget energy_;
+  Timing timing_;
 };
 
 /// Smallest distance (m) between a boundary node and a non-incident edge facing
