@@ -127,6 +127,7 @@ const char* at2_header =
 
 TEST(MakrisBlack, PhaseSolvesItsEquation) {
   EXPECT_NEAR(makris_black_phase(1) / pi, 0.0697, 5e-5);  // PHYSICS.md: 0.0697 pi
+  EXPECT_NEAR(makris_black_phase(2) / pi, 0.04098, 5e-6);  // docs/excitations.md
   for (int n : {1, 2, 3, 7, 50}) {
     const double phi = makris_black_phase(n);
     EXPECT_GT(phi, 0.0);
