@@ -417,7 +417,7 @@ Vec2 ConfigNode::vec2(const std::string& key, Range r) const {
 
 double ConfigNode::number(const std::string& key, double def, Range r) const {
   if (has(key)) return number(key, r);
-  SEICHE_RECORD_DEFAULT(def);
+  SEICHE_RECORD_DEFAULT(format_number(def));
   return def;
 }
 
@@ -449,8 +449,8 @@ std::string ConfigNode::choice(const std::string& key, const std::vector<std::st
 Vec2 ConfigNode::vec2(const std::string& key, const Vec2& def, Range r) const {
   if (has(key)) return vec2(key, r);
   YAML::Node seq(YAML::NodeType::Sequence);
-  seq.push_back(def.x());
-  seq.push_back(def.y());
+  seq.push_back(format_number(def.x()));
+  seq.push_back(format_number(def.y()));
   seq.SetStyle(YAML::EmitterStyle::Flow);
   doc_->defaults.emplace_back(join(path_, key), seq);
   return def;

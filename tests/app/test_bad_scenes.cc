@@ -1,0 +1,101 @@
+// Bad scenes: each gives exactly one clear error (file, line, YAML path,
+// value, what is allowed), exit code 2, and nothing is written.
+#include <gtest/gtest.h>
+
+#include "cli_harness.h"
+
+using namespace seiche_test;
+
+namespace {
+
+// A valid dry scene; each case replaces one line or adds one.
+const std::string kBase =
+    "name: bad_scene_base\n"                    // 1
+    "time: {end: 0.01, dt: 1.0e-4}\n"          // 2
+    "tank: {length: 0.30, height: 0.25}\n"     // 3
+    "output: {snapshot_interval: 0}\n"         // 4
+    "solid:\n"                                 // 5
+    "  material: {youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}\n"  // 6
+    "  plates:\n"                              // 7
+    "    - name: plate\n"                      // 8
+    "      thickness: 0.003\n"                 // 9
+    "      height: 0.08\n"                     // 10
+    "      base_center: [0.15, 0.0]\n"         // 11
+    "      elements: [4, 40]\n"                // 12
+    "      clamped: [bottom]\n";               // 13
+
+std::string replace(const std::string& text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  std::string s = text;
+  s.replace(pos, from.size(), to);
+  return s;
+}
+
+struct Case {
+  const char* label;
+  std::string scene;
+  std::string set;       // extra --set arguments
+  std::string expected;  // the whole stderr, after "seiche: error: <file>"
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.label; }
+
+}  // namespace
+
+class BadScene : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadScene, IsRejectedWithItsExactMessageAndWritesNothing) {
+  const Case& c = GetParam();
+  const auto dir = scratch(std::string("bad_") + c.label);
+  const std::string file = write_scene(dir, "scene.yaml", c.scene);
+  const auto out = dir / "out";
+  const auto r = run_seiche("run '" + file + "' --output '" + out.string() + "' " + c.set, dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  std::string err = r.err;
+  const auto pos = err.find(file);
+  if (pos != std::string::npos) err.replace(pos, file.size(), "scene.yaml");
+  EXPECT_EQ(err, "seiche: error: " + c.expected + "\n");
+  EXPECT_FALSE(std::filesystem::exists(out)) << "a rejected scene must write nothing";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    App, BadScene,
+    ::testing::Values(
+        Case{"unknown_top_key", kBase + "tnak: {length: 1}\n", "",
+             "scene.yaml:14: tnak: unknown key 'tnak'; allowed here: coupling, excitation, fluid, gravity, name, "
+             "output, solid, tank, time"},
+        Case{"unknown_nested_key", replace(kBase, "      height: 0.08\n", "      height: 0.08\n      hieght: 0.1\n"),
+             "", "scene.yaml:11: solid.plates[0].hieght: unknown key 'hieght'; allowed here: base_center, clamped, "
+                 "degree, elements, height, initial, name, thickness, tip_load, tractions"},
+        Case{"missing_name", replace(kBase, "name: bad_scene_base\n", ""), "",
+             "scene.yaml:1: <root>: missing required key 'name' (a text)"},
+        Case{"negative_end", replace(kBase, "end: 0.01", "end: -1"), "",
+             "scene.yaml:2: time.end: value -1: out of range; allowed: numbers in (0, inf)"},
+        Case{"text_for_number", replace(kBase, "length: 0.30", "length: wide"), "",
+             "scene.yaml:3: tank.length: value wide: expected a number"},
+        Case{"zero_elements", replace(kBase, "elements: [4, 40]", "elements: [0, 40]"), "",
+             "scene.yaml:12: solid.plates[0].elements: value [0, 40]: element 0 out of range; allowed: numbers in "
+             "[1, 1000]"},
+        Case{"plate_outside_tank", replace(kBase, "base_center: [0.15, 0.0]", "base_center: [0.299, 0.0]"), "",
+             "scene.yaml:11: solid.plates[0].base_center: value [0.299, 0.0]: plate [0.2975, 0.3005] x [0, 0.08] m "
+             "does not fit in the tank [0, 0.3] x [0, 0.25] m"},
+        Case{"clamped_names_no_edge", replace(kBase, "clamped: [bottom]", "clamped: [bottm]"), "",
+             "scene.yaml:13: solid.plates[0].clamped: value [bottm]: 'bottm' names no edge; allowed: any of left, "
+             "right, bottom, top"},
+        Case{"poisson_out_of_range", replace(kBase, "poisson_ratio: 0.3", "poisson_ratio: 0.5"), "",
+             "scene.yaml:6: solid.material.poisson_ratio: value 0.5: out of range; allowed: numbers in [0, 0.5)"},
+        Case{"unknown_excitation", kBase + "excitation: {type: earthquake}\n", "",
+             "scene.yaml:14: excitation.type: value earthquake: not allowed; allowed: none, sine, pulse_a, pulse_b, "
+             "pulse_c, record, table"},
+        Case{"coupling_without_fluid", kBase + "coupling: {}\n", "",
+             "scene.yaml:14: coupling: value {}: a coupling section needs both a solid and a fluid section"},
+        Case{"set_out_of_range", kBase, "--set solid.plates[0].degree=3",
+             "--set: solid.plates[0].degree: value 3: out of range; allowed: integers in [1, 2]"},
+        Case{"set_malformed", kBase, "--set time.end",
+             "--set time.end: expected key.path=value"},
+        Case{"gravity_wrong_size", kBase + "gravity: [0]\n", "",
+             "scene.yaml:14: gravity: value [0]: expected a list of 2 numbers in (-inf, inf)"},
+        Case{"not_yaml", replace(kBase, "tank: {length: 0.30, height: 0.25}", "tank: {length: 0.30, height: 0.25"),
+             "", "scene.yaml:4: not valid YAML: end of map flow not found"}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.label); });
