@@ -5,3 +5,7 @@ seiche_add_gtest(coupler_unit_tests
 seiche_add_gtest(coupler_component_tests
   SOURCES test_detection.cc test_coupled_model.cc test_coupling_params.cc
   LIBS seiche_coupler LABELS component TIMEOUT 300)
+# Real SPH water (fluid_sph) against a rigid plate: no deal.II needed.
+seiche_add_gtest(coupler_validation_tests
+  SOURCES test_rigid_plate_validation.cc
+  LIBS seiche_coupler seiche_fluid LABELS validation TIMEOUT 300)
