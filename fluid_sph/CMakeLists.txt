@@ -13,4 +13,5 @@ else()
   # coupler/ is configured after fluid_sph/; its interface header has no library code.
   target_include_directories(seiche_fluid PUBLIC ${PROJECT_SOURCE_DIR}/coupler/include)
 endif()
-target_compile_options(seiche_fluid PRIVATE $<$<CONFIG:Release>:-O3>)
+# -fno-math-errno lets sqrt inline (no errno branch); results are unchanged.
+target_compile_options(seiche_fluid PRIVATE -fno-math-errno $<$<CONFIG:Release>:-O3>)

@@ -36,16 +36,12 @@ void CellGrid::neighbours(const double* x, const double* y, std::size_t i, doubl
   const int cx = cell_x(x[i]);
   const int cy = cell_y(y[i]);
   const double r2 = radius * radius;
-  for (int row = std::max(0, cy - 1); row <= std::min(ny_ - 1, cy + 1); ++row) {
-    int b = 0, e = 0;
-    row_slice(cx, row, b, e);
-    for (int k = b; k < e; ++k) {
-      const int j = order_[k];
-      if (static_cast<std::size_t>(j) == i) continue;
-      const double dx = x[i] - x[j], dy = y[i] - y[j];
-      if (dx * dx + dy * dy < r2) out.push_back(j);
-    }
-  }
+  for_each_in_block(cx, cy, [&](int k) {
+    const int j = order_[k];
+    if (static_cast<std::size_t>(j) == i) return;
+    const double dx = x[i] - x[j], dy = y[i] - y[j];
+    if (dx * dx + dy * dy < r2) out.push_back(j);
+  });
 }
 
 void brute_force_neighbours(const double* x, const double* y, std::size_t n, std::size_t i, double radius,

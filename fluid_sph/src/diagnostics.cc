@@ -62,15 +62,11 @@ double FluidModel::water_level(double x) const {
   auto colour = [&](double y) {
     const int cy = grid_.cell_y(y);
     double c = 0.0;
-    for (int row = std::max(0, cy - 1); row <= std::min(grid_.ny() - 1, cy + 1); ++row) {
-      int b = 0, e = 0;
-      grid_.row_slice(cx, row, b, e);
-      for (int k = b; k < e; ++k) {
-        const double dx = x - s_x_[k], dy = y - s_y_[k];
-        const double r2 = dx * dx + dy * dy;
-        if (r2 < sup * sup) c += s_m_[k] / rho_[s_src_[k]] * kernel_.value(std::sqrt(r2));
-      }
-    }
+    grid_.for_each_in_block(cx, cy, [&](int k) {
+      const double dx = x - s_x_[k], dy = y - s_y_[k];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 < sup * sup) c += s_m_[k] / rho_[s_src_[k]] * kernel_.value(std::sqrt(r2));
+    });
     return c;
   };
   const double step = 0.25 * params_.dx;
@@ -101,24 +97,20 @@ double FluidModel::probe_pressure(const Vec2& p) const {
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   double wsum = 0.0, wp = 0.0;
   int count = 0;
-  for (int row = std::max(0, cy - 1); row <= std::min(grid_.ny() - 1, cy + 1); ++row) {
-    int b = 0, e = 0;
-    grid_.row_slice(cx, row, b, e);
-    for (int k = b; k < e; ++k) {
-      if (!s_real_[k]) continue;
-      const double dx = s_x_[k] - p.x(), dy = s_y_[k] - p.y();
-      const double r = std::sqrt(dx * dx + dy * dy);
-      if (r >= sup) continue;
-      const double w = kernel_.value(r);
-      const double pj = eos_.pressure(rho_[s_src_[k]]);
-      const Eigen::Vector3d basis(1.0, dx / sup, dy / sup);
-      a += w * basis * basis.transpose();
-      rhs += w * basis * pj;
-      wsum += w;
-      wp += w * pj;
-      ++count;
-    }
-  }
+  grid_.for_each_in_block(cx, cy, [&](int k) {
+    if (!s_real_[k]) return;
+    const double dx = s_x_[k] - p.x(), dy = s_y_[k] - p.y();
+    const double r = std::sqrt(dx * dx + dy * dy);
+    if (r >= sup) return;
+    const double w = kernel_.value(r);
+    const double pj = eos_.pressure(rho_[s_src_[k]]);
+    const Eigen::Vector3d basis(1.0, dx / sup, dy / sup);
+    a += w * basis * basis.transpose();
+    rhs += w * basis * pj;
+    wsum += w;
+    wp += w * pj;
+    ++count;
+  });
   if (count == 0 || wsum <= 0.0) return 0.0;
   if (count >= 6) {
     Eigen::FullPivLU<Eigen::Matrix3d> lu(a);
@@ -136,14 +128,10 @@ std::int64_t FluidModel::n_pair_interactions() const {
   for (std::size_t i = 0; i < pos_.size(); ++i) {
     const int cell = cell_of[i];
     const int cx = cell % grid_.nx(), cy = cell / grid_.nx();
-    for (int row = std::max(0, cy - 1); row <= std::min(grid_.ny() - 1, cy + 1); ++row) {
-      int b = 0, e = 0;
-      grid_.row_slice(cx, row, b, e);
-      for (int k = b; k < e; ++k) {
-        const double dx = all_x_[i] - s_x_[k], dy = all_y_[i] - s_y_[k];
-        if (dx * dx + dy * dy < sup2) ++total;
-      }
-    }
+    grid_.for_each_in_block(cx, cy, [&](int k) {
+      const double dx = all_x_[i] - s_x_[k], dy = all_y_[i] - s_y_[k];
+      if (dx * dx + dy * dy < sup2) ++total;
+    });
   }
   return total;
 }
@@ -155,17 +143,13 @@ std::vector<int> FluidModel::interacting_partners(std::size_t i) const {
   const int cx = cell % grid_.nx(), cy = cell / grid_.nx();
   const double xi = all_x_[i], yi = all_y_[i];
   const bool check = any_barrier_ && block_barrier_start_[cell] != block_barrier_start_[cell + 1];
-  for (int row = std::max(0, cy - 1); row <= std::min(grid_.ny() - 1, cy + 1); ++row) {
-    int b = 0, e = 0;
-    grid_.row_slice(cx, row, b, e);
-    for (int k = b; k < e; ++k) {
-      const double dx = xi - s_x_[k], dy = yi - s_y_[k];
-      if (dx * dx + dy * dy >= sup2) continue;
-      if (s_real_[k] && static_cast<std::size_t>(s_src_[k]) == i) continue;
-      if (check && pair_barred(xi, yi, s_x_[k], s_y_[k], cell)) continue;
-      out.push_back(s_src_[k]);
-    }
-  }
+  grid_.for_each_in_block(cx, cy, [&](int k) {
+    const double dx = xi - s_x_[k], dy = yi - s_y_[k];
+    if (dx * dx + dy * dy >= sup2) return;
+    if (s_real_[k] && static_cast<std::size_t>(s_src_[k]) == i) return;
+    if (check && pair_barred(xi, yi, s_x_[k], s_y_[k], cell)) return;
+    out.push_back(s_src_[k]);
+  });
   return out;
 }
 
@@ -245,6 +229,7 @@ void FluidModel::finish(MetaSink& meta, const std::vector<double>& time,
   meta.put("fluid_mass", total_mass(), "kg/m");
   meta.put("fluid_sound_speed", eos_.c0, "m/s");
   meta.put("fluid_smoothing_length", kernel_.h, "m");
+  meta.put("fluid_wall_reflections", static_cast<double>(n_reflections_), "1");
   for (const auto& s : series) {
     if (s.first != "water_level_left" || s.second.size() < 8 || time.size() != s.second.size()) continue;
     // About the record's mean level: the measured first sloshing frequency

@@ -166,7 +166,7 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
 // ---------------------------------------------------------------------------
 // Neighbour search: mirror particles, binning, packing in cell order.
 
-void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressure) {
+void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressure, double t) {
   const auto t0 = Clock::now();
   const std::size_t n = pos_.size();
   const double sup = kernel_.support();
@@ -188,7 +188,15 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   }
   // Free-slip walls: a particle within the support of a wall gets a mirror
   // image across it with the normal velocity reversed, tangential kept, same
-  // density and pressure; near a corner also the image across both walls.
+  // mass; near a corner also the image across both walls. The image's
+  // pressure is the particle's (`mirror`, as in the paper) or, by default,
+  // continued with the body force, P_g = P_i + rho_i b . (x_g - x_i)
+  // (`hydrostatic`): with equal pressures the wall pressure gradient vanishes
+  // next to the wall, the first particle layer sinks and over-pressures the
+  // floor by about 3 % at dx = 3 mm (docs/fluid.md).
+  const bool hydrostatic_images = params_.wall_pressure == FluidParams::WallPressure::hydrostatic;
+  const Vec2 body = body_(t);
+  const double p_floor = -0.5 * eos_.stiffness();
   for (std::size_t i = 0; i < n; ++i) {
     const double x = pos_[i].x(), y = pos_[i].y();
     double mx[3], my[3];
@@ -207,7 +215,12 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
         all_y_.push_back(my[b]);
         all_vx_.push_back(sx[a] * vel_[i].x());
         all_vy_.push_back(sy[b] * vel_[i].y());
-        all_rho_.push_back(rho_for_pressure[i]);
+        double rho_g = rho_for_pressure[i];
+        if (hydrostatic_images) {
+          const double p_g = eos_.pressure(rho_g) + rho_g * (body.x() * (mx[a] - x) + body.y() * (my[b] - y));
+          rho_g = eos_.density(std::max(p_g, p_floor));
+        }
+        all_rho_.push_back(rho_g);
         all_src_.push_back(static_cast<int>(i));
       }
     }
@@ -314,14 +327,15 @@ void FluidModel::force_loop() {
           fr = -0.5 * K.sigma * K.inv_h * s * s / r;
         }
         const double mj = sm[k], rhoj = srho[k];
+        const double inv_rho_bar = 2.0 / (rhoi + rhoj);
         const double dvx = vxi - svx[k], dvy = vyi - svy[k];
         const double vr = dvx * dx + dvy * dy;
         drho += mj * vr * fr;
         double pij = pi_ + sp[k];
         if constexpr (kVisc == 0) {
-          if (vr < 0.0) {
+          if (vr < 0.0) {  // approaching pairs only (Monaghan 1992)
             const double mu = h * vr / (r2 + eta2);
-            pij += (-alpha * 0.5 * (ci + sc[k]) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
+            pij += (-alpha * 0.5 * (ci + sc[k]) * mu + beta * mu * mu) * inv_rho_bar;
             mu_max = std::max(mu_max, -mu);
           }
         }
@@ -329,13 +343,13 @@ void FluidModel::force_loop() {
         ax -= fp * dx;
         ay -= fp * dy;
         if constexpr (kVisc == 1) {
-          const double fv = mj * four_nu * fr * r2 / ((rhoi + rhoj) * (r2 + eta2));
+          const double fv = mj * four_nu * fr * r2 * 0.5 * inv_rho_bar / (r2 + eta2);
           ax += fv * dvx;
           ay += fv * dvy;
           mu_max = std::max(mu_max, h * std::abs(vr) / (r2 + eta2));
         }
         if (use_delta) drho -= delta_hc0 * 2.0 * (rhoj - rhoi) * fr * r2 / (r2 + eta2) * mj / rhoj;
-        const double wx = mj / (0.5 * (rhoi + rhoj)) * w;
+        const double wx = mj * inv_rho_bar * w;
         xx -= wx * dvx;
         xy -= wx * dvy;
       }
@@ -348,7 +362,7 @@ void FluidModel::force_loop() {
 }
 
 void FluidModel::compute_rates(double t) {
-  build_neighbour_data(rho_eval_);
+  build_neighbour_data(rho_eval_, t);
   const auto t0 = Clock::now();
   const bool laminar = params_.viscosity.model == ViscosityParams::Model::laminar;
   if (any_barrier_) {
@@ -357,7 +371,16 @@ void FluidModel::compute_rates(double t) {
     laminar ? force_loop<false, 1>() : force_loop<false, 0>();
   }
   const Vec2 b = body_(t);
-  for (Vec2& a : acc_) a += b;
+  const long n = static_cast<long>(pos_.size());
+  double a2_max = 0.0, mu_max = 0.0;
+#pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(max : a2_max, mu_max)
+  for (long i = 0; i < n; ++i) {
+    acc_[i] += b;
+    a2_max = std::max(a2_max, acc_[i].squaredNorm());
+    mu_max = std::max(mu_max, max_mu_[i]);
+  }
+  a_max_ = std::sqrt(a2_max);
+  mu_max_ = mu_max;
   t_force_ += seconds_since(t0);
 }
 
@@ -368,7 +391,7 @@ void FluidModel::shepard_filter() {
   for (std::size_t k = 0; k < n_all_; ++k) s_rho_[k] = rho_[s_src_[k]];
   std::vector<double> out(pos_.size());
   const double sup2 = kernel_.support() * kernel_.support();
-  const int nx = grid_.nx(), ny = grid_.ny();
+  const int nx = grid_.nx();
   const std::vector<int>& cell_of = grid_.cell_index();
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
   for (long i = 0; i < n; ++i) {
@@ -377,19 +400,15 @@ void FluidModel::shepard_filter() {
     const double xi = all_x_[i], yi = all_y_[i];
     const bool check = any_barrier_ && block_barrier_start_[cell] != block_barrier_start_[cell + 1];
     double num = 0.0, den = 0.0;
-    for (int row = std::max(0, cy - 1); row <= std::min(ny - 1, cy + 1); ++row) {
-      int b = 0, e = 0;
-      grid_.row_slice(cx, row, b, e);
-      for (int k = b; k < e; ++k) {
-        const double dx = xi - s_x_[k], dy = yi - s_y_[k];
-        const double r2 = dx * dx + dy * dy;
-        if (r2 >= sup2) continue;
-        if (check && pair_barred(xi, yi, s_x_[k], s_y_[k], cell)) continue;
-        const double w = kernel_.value(std::sqrt(r2));
-        num += s_m_[k] * w;
-        den += s_m_[k] / s_rho_[k] * w;
-      }
-    }
+    grid_.for_each_in_block(cx, cy, [&](int k) {
+      const double dx = xi - s_x_[k], dy = yi - s_y_[k];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= sup2) return;
+      if (check && pair_barred(xi, yi, s_x_[k], s_y_[k], cell)) return;
+      const double w = kernel_.value(std::sqrt(r2));
+      num += s_m_[k] * w;
+      den += s_m_[k] / s_rho_[k] * w;
+    });
     out[i] = den > 0.0 ? num / den : rho_[i];
   }
   rho_.swap(out);
@@ -416,7 +435,7 @@ void FluidModel::begin_step(double t, double dt) {
   }
   in_step_ = true;
   step_dt_ = dt;
-  check_positions(t + dt);
+  enforce_walls(t + dt);
 }
 
 void FluidModel::correct(std::size_t i, const Vec2& dx, const Vec2& dv) {
@@ -435,7 +454,7 @@ void FluidModel::add_force(std::size_t i, const Vec2& f) {
 void FluidModel::end_step(double t, double dt) {
   SEICHE_CHECK(in_step_, "end_step called without begin_step");
   SEICHE_CHECK(dt == step_dt_, "end_step dt differs from begin_step dt");
-  check_positions(t + dt);  // corrections may have moved particles
+  enforce_walls(t + dt);  // corrections may have moved particles
   compute_rates(t + dt);
   const long n = static_cast<long>(pos_.size());
   const double half = 0.5 * dt;
@@ -489,10 +508,22 @@ void FluidModel::fail_particle(std::size_t i, const std::string& what, double t)
   throw RunError(what, where.str(), t);
 }
 
-void FluidModel::check_positions(double t) const {
+void FluidModel::enforce_walls(double t) {
+  // A particle that overshoots a wall by less than dx within one step is
+  // reflected back (position mirrored, normal velocity reversed), which is the
+  // particle-level meaning of the free-slip mirror wall; its mirror image
+  // could not repel it once it sits on the wall. Farther out is a RunError.
+  const double tol = params_.dx;
+  const double L = tank_.length, H = tank_.height;
   for (std::size_t i = 0; i < pos_.size(); ++i) {
-    const Vec2& p = pos_[i];
+    Vec2& p = pos_[i];
+    Vec2& v = vel_[i];
     if (!std::isfinite(p.x()) || !std::isfinite(p.y())) fail_particle(i, "position is not finite", t);
+    if (tank_.contains(p)) continue;
+    if (p.x() < 0.0 && p.x() > -tol) p.x() = -p.x(), v.x() = -v.x(), ++n_reflections_;
+    if (p.x() > L && p.x() < L + tol) p.x() = 2.0 * L - p.x(), v.x() = -v.x(), ++n_reflections_;
+    if (p.y() < 0.0 && p.y() > -tol) p.y() = -p.y(), v.y() = -v.y(), ++n_reflections_;
+    if (p.y() > H && p.y() < H + tol) p.y() = 2.0 * H - p.y(), v.y() = -v.y(), ++n_reflections_;
     if (!tank_.contains(p)) {
       std::ostringstream s;
       s << "particle left the tank [0, " << tank_.length << "] x [0, " << tank_.height << "] m";
@@ -517,18 +548,18 @@ void FluidModel::check_state(double t) const {
 // Time-step limits.
 
 StepLimits FluidModel::step_limits() const {
-  double a_max = 0.0, mu_max = 0.0, v_max = 0.0, rho_max = params_.density;
+  // Accelerations and mu_ij are those of the last force pass; speeds and
+  // densities the current ones.
+  double v2_max = 0.0, rho_max = params_.density;
   for (std::size_t i = 0; i < pos_.size(); ++i) {
-    a_max = std::max(a_max, acc_[i].norm());
-    mu_max = std::max(mu_max, max_mu_[i]);
-    v_max = std::max(v_max, vel_[i].norm());
+    v2_max = std::max(v2_max, vel_[i].squaredNorm());
     rho_max = std::max(rho_max, rho_[i]);
   }
   const double h = kernel_.h;
   const double c_max = eos_.sound_speed(rho_max);
   StepLimits lim;
-  lim.cfl = params_.cfl * h / (c_max + std::max(v_max, mu_max));
-  lim.force = a_max > 0.0 ? params_.cfl * std::sqrt(h / a_max) : std::numeric_limits<double>::infinity();
+  lim.cfl = params_.cfl * h / (c_max + std::max(std::sqrt(v2_max), mu_max_));
+  lim.force = a_max_ > 0.0 ? params_.cfl * std::sqrt(h / a_max_) : std::numeric_limits<double>::infinity();
   lim.viscous = params_.viscosity.model == ViscosityParams::Model::laminar
                     ? 0.125 * h * h / params_.viscosity.nu
                     : std::numeric_limits<double>::infinity();

@@ -80,6 +80,9 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
   p.shepard_every = s.integer("shepard_every", 0, 0, 1000000);
   p.reorder_every = s.integer("reorder_every", 100, 0, 1000000);
   p.threads = s.integer("threads", 0, 0, 1024);
+  p.wall_pressure = s.choice("wall_pressure", {"hydrostatic", "mirror"}, "hydrostatic") == "mirror"
+                        ? FluidParams::WallPressure::mirror
+                        : FluidParams::WallPressure::hydrostatic;
 
   // Water: a list of rectangles, or {depth: H} for the whole tank floor.
   const ConfigNode water = s.child("water");

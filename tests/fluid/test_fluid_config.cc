@@ -91,3 +91,13 @@ TEST(FluidConfig, RejectsBadSections) {
   const std::string dt = error_of("fluid:\n  dx: 0.003\n  water: {depth: 0.1}\n", 1e-3);
   EXPECT_EQ(dt.rfind("time.dt: value 0.001 exceeds the fluid's stable time step", 0), 0u) << dt;
 }
+
+TEST(FluidConfig, ProjectScenesBuild) {
+  // The fluid sections of the shipped scenes are valid (the app checks the rest).
+  for (const char* name : {"hydrostatic", "sloshing_free", "sloshing_sine", "dam_break"}) {
+    const ConfigNode root = ConfigNode::load_file(std::string(SEICHE_SOURCE_DIR) + "/configs/" + name + ".yaml");
+    SceneCommon c = ftest::paper_common();
+    auto m = build_fluid(root.child("fluid"), c);
+    EXPECT_GT(m->n_particles(), 1000u) << name;
+  }
+}

@@ -55,6 +55,17 @@ class CellGrid {
     end = start_[cy * nx_ + x1 + 1];
   }
 
+  /// Calls f(k) for every slot k of order() in the 3 x 3 block of cells around (cx, cy).
+  template <class F>
+  void for_each_in_block(int cx, int cy, F&& f) const {
+    const int y0 = cy > 0 ? cy - 1 : 0, y1 = cy + 1 < ny_ ? cy + 1 : ny_ - 1;
+    for (int row = y0; row <= y1; ++row) {
+      int b = 0, e = 0;
+      row_slice(cx, row, b, e);
+      for (int k = b; k < e; ++k) f(k);
+    }
+  }
+
   /// Indices j != i of all points with |p_j - p_i| < radius, using the grid
   /// (radius <= cell_size). For tests and diagnostics; the solver loops inline.
   void neighbours(const double* x, const double* y, std::size_t i, double radius, std::vector<int>& out) const;

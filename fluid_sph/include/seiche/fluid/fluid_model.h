@@ -85,6 +85,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   const std::vector<int>& ids() const { return ids_; }
   std::size_t n_excluded_sites() const { return n_excluded_sites_; }
   std::size_t n_ghosts() const { return n_all_ - pos_.size(); }
+  /// Particles reflected back after overshooting a wall by less than dx (see enforce_walls).
+  std::int64_t n_wall_reflections() const { return n_reflections_; }
   StepLimits step_limits() const;
   double total_mass() const;
   double kinetic_energy() const;           ///< sum 1/2 m v^2 (J/m)
@@ -111,12 +113,12 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
  private:
   void generate_particles(const std::vector<std::vector<Vec2>>& structures);
   void compute_rates(double t);  // neighbour search + force pass at pos_, vel_, rho_eval_
-  void build_neighbour_data(const std::vector<double>& rho_for_pressure);
+  void build_neighbour_data(const std::vector<double>& rho_for_pressure, double t);
   template <bool kBarriers, int kVisc>
   void force_loop();
   void shepard_filter();
   void reorder_by_cell();
-  void check_positions(double t) const;
+  void enforce_walls(double t);
   void check_state(double t) const;
   bool pair_barred(double xi, double yi, double xj, double yj, int cell) const;
   [[noreturn]] void fail_particle(std::size_t i, const std::string& what, double t) const;
@@ -132,6 +134,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   bool in_step_ = false;
   double step_dt_ = 0.0;
   std::size_t n_excluded_sites_ = 0;
+  std::int64_t n_reflections_ = 0;
 
   // Real particles.
   std::vector<Vec2> pos_, pos_old_, vel_, acc_, xsph_, ext_force_;
@@ -153,6 +156,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   bool any_barrier_ = false;
 
   double t_search_ = 0.0, t_force_ = 0.0;
+  double a_max_ = 0.0, mu_max_ = 0.0;  // of the last force pass
 };
 
 /// Builds the fluid of a scene from its `fluid:` section. `structures` are

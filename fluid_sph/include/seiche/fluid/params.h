@@ -59,6 +59,10 @@ struct FluidParams {
   double density_min_ratio = 0.5;  ///< rho/rho0 below this is a RunError (1)
   double density_max_ratio = 1.5;  ///< rho/rho0 above this is a RunError (1)
   int threads = 0;                 ///< OpenMP threads; 0 = all
+  /// Pressure of the wall mirror particles: `mirror` = the particle's own
+  /// (the paper), `hydrostatic` = continued with the body force (default).
+  enum class WallPressure { hydrostatic, mirror };
+  WallPressure wall_pressure = WallPressure::hydrostatic;
 };
 
 /// Reads and validates the `fluid:` section (InputError with YAML path and line).

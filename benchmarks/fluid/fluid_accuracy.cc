@@ -1,0 +1,113 @@
+// Speed against error for the paper's tank: for dx = 3, 2, 1.5, 1 mm,
+//   - hydrostatic floor pressure (probe at x = 0.075 m, mean over t = 0.4 .. 0.6 s) against 981 Pa;
+//   - first sloshing frequency (mode 1, A = 3 mm, alpha = 1 as in the paper,
+//     upward mean crossings of water_level_left over 1.5 s) against 1.425 Hz;
+// with the wall time of each run. Prints a table and writes it to
+// <out>/run.h5 (/timeseries/dx etc., one row per dx) for tools/plot_fluid_accuracy.py.
+//
+//   fluid_accuracy [--out DIR] [--dx 3,2,1.5,1] [--threads N]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "seiche/core/analysis.h"
+#include "seiche/core/output.h"
+#include "seiche/fluid/fluid_model.h"
+
+using namespace seiche;
+using namespace seiche::fluid;
+
+namespace {
+
+struct Levels final : public TimeSeriesSink {
+  std::vector<double> time, left, floor;
+  void put(const std::string& name, const std::string&, double v) override {
+    if (name == "water_level_left") left.push_back(v);
+    if (name == "pressure_floor") floor.push_back(v);
+  }
+};
+
+// Runs to t_end, recording every `every` s; returns wall seconds.
+double run(FluidModel& m, double t_end, double every, Levels& rec) {
+  const auto w0 = std::chrono::steady_clock::now();
+  double t = 0.0, next = 0.0;
+  while (t < t_end - 1e-12) {
+    if (t >= next - 1e-12) {
+      rec.time.push_back(t);
+      m.record(rec);
+      next += every;
+    }
+    const double dt = std::min(m.stable_dt(), t_end - t);
+    m.step(t, dt);
+    t += dt;
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out = "fluid_accuracy_out";
+  std::vector<double> dxs{3.0, 2.0, 1.5, 1.0};
+  int threads = 0;
+  for (int a = 1; a + 1 < argc; a += 2) {
+    const std::string key = argv[a];
+    if (key == "--out") out = argv[a + 1];
+    else if (key == "--threads") threads = std::atoi(argv[a + 1]);
+    else if (key == "--dx") {
+      dxs.clear();
+      std::stringstream ss(argv[a + 1]);
+      std::string item;
+      while (std::getline(ss, item, ',')) dxs.push_back(std::stod(item));
+    } else {
+      std::fprintf(stderr, "unknown option %s\n", key.c_str());
+      return 2;
+    }
+  }
+  SceneCommon common;
+  common.tank.length = 0.30;
+  common.tank.height = 0.25;
+  RunWriter writer(out, "fluid_accuracy: paper tank, hydrostatic and free sloshing against dx\n");
+  std::printf("| dx (mm) | particles | floor pressure (Pa) | error | wall s (0.6 s) | f1 (Hz) | error | wall s (1.5 s) |\n");
+  std::printf("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  for (double dx_mm : dxs) {
+    FluidParams p;
+    p.dx = dx_mm * 1e-3;
+    p.water = {{Vec2(0.0, 0.0), Vec2(0.30, 0.10)}};
+    p.probes = {{"floor", Vec2(0.075, 0.0)}};
+    p.threads = threads;
+    FluidModel still(p, common);
+    Levels hs;
+    const double wall_h = run(still, 0.6, 0.005, hs);
+    const double p_floor = analysis::mean_over_window(hs.time, hs.floor, 0.4, 0.6);
+
+    p.perturbation_mode = 1;
+    p.perturbation_amplitude = 0.003;
+    FluidModel slosh(p, common);
+    Levels sl;
+    const double wall_s = run(slosh, 1.5, 0.0025, sl);
+    const double mean = analysis::mean_over_window(sl.time, sl.left, sl.time.front(), sl.time.back());
+    const double f = analysis::dominant_frequency_crossings(sl.time, sl.left, mean).value_or(0.0);
+
+    const double ep = 100.0 * (p_floor / 981.0 - 1.0), ef = 100.0 * (f / 1.425 - 1.0);
+    std::printf("| %.1f | %zu | %.1f | %+.2f %% | %.1f | %.4f | %+.2f %% | %.1f |\n", dx_mm, still.n_particles(), p_floor,
+                ep, wall_h, f, ef, wall_s);
+    std::fflush(stdout);
+    writer.begin_row(dx_mm * 1e-3);
+    writer.put("dx", "m", dx_mm * 1e-3);
+    writer.put("n_particles", "1", static_cast<double>(still.n_particles()));
+    writer.put("floor_pressure", "Pa", p_floor);
+    writer.put("floor_pressure_error", "%", ep);
+    writer.put("wall_seconds_hydrostatic", "s", wall_h);
+    writer.put("sloshing_frequency", "Hz", f);
+    writer.put("sloshing_frequency_error", "%", ef);
+    writer.put("wall_seconds_sloshing", "s", wall_s);
+    writer.end_row();
+    writer.flush();
+  }
+  return 0;
+}
