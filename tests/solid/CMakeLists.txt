@@ -1,0 +1,10 @@
+# Tests of solid_dealii. unit: integrators on an SDOF oscillator, tangent and
+# patch test, the `solid:` section's validation. validation: statics, natural
+# frequencies, free decay and the hard cases (coarse where the physics allows:
+# biquadratic 2 x 40 is converged for the 3 mm x 80 mm plate).
+seiche_add_gtest(solid_unit_tests
+  SOURCES test_integrators.cc test_tangent.cc test_params.cc
+  LIBS seiche_solid seiche_core LABELS unit TIMEOUT 120)
+seiche_add_gtest(solid_validation_tests
+  SOURCES test_statics.cc test_dynamics.cc
+  LIBS seiche_solid seiche_core LABELS validation TIMEOUT 300)

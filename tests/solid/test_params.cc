@@ -1,0 +1,120 @@
+// The `solid:` section: every bad input is one InputError with the exact
+// message (file, line, YAML path, value, what is allowed); good input is read
+// with its defaults.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "seiche/core/config.h"
+#include "seiche/core/errors.h"
+#include "seiche/solid/solid.h"
+
+using namespace seiche;
+using namespace seiche::solid;
+
+namespace {
+
+const char* kGood = R"(solid:
+  plane: strain
+  material: {model: saint_venant_kirchhoff, youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}
+  integrator: {type: wilson_theta, theta: 1.42}
+  damping: {ratio: 0.08}
+  plates:
+    - name: plate
+      thickness: 0.003
+      height: 0.08
+      base_center: [0.15, 0.0]
+      elements: [4, 40]
+)";
+
+// Replaces the first occurrence of `from` in the good scene by `to`.
+std::string edit(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return s.replace(pos, from.size(), to);
+}
+
+std::string error_of(const std::string& yaml) {
+  try {
+    ConfigNode root = ConfigNode::load_string(yaml);
+    SceneCommon common;
+    read_solid_params(root.child("solid"), common);
+    root.check_no_unknown_keys();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(SolidParams, GoodSectionWithDefaults) {
+  ConfigNode root = ConfigNode::load_string(kGood);
+  SceneCommon common;
+  const SolidParams p = read_solid_params(root.child("solid"), common);
+  root.check_no_unknown_keys();
+  ASSERT_EQ(p.plates.size(), 1u);
+  EXPECT_EQ(p.plates[0].degree, 1);
+  EXPECT_TRUE(p.plates[0].clamped[static_cast<int>(PlateEdge::bottom)]);
+  EXPECT_FALSE(p.plates[0].clamped[static_cast<int>(PlateEdge::top)]);
+  EXPECT_EQ(p.damping.kind, DampingParams::Kind::ratio_auto);
+  EXPECT_DOUBLE_EQ(p.integrator.theta, 1.42);
+  EXPECT_EQ(p.newton.max_iterations, 25);
+  EXPECT_TRUE(p.plates[0].static_start);
+}
+
+struct BadCase {
+  const char* label;
+  std::string yaml;
+  std::string message;
+};
+
+class SolidBadSection : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(SolidBadSection, GivesTheExactError) { EXPECT_EQ(error_of(GetParam().yaml), GetParam().message); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Solid, SolidBadSection,
+    ::testing::Values(
+        BadCase{"UnknownKey", edit("      height: 0.08", "      height: 0.08\n      heigth: 0.08"), 
+                "<string>:10: solid.plates[0].heigth: unknown key 'heigth'; allowed here: base_center, clamped, degree, elements, height, initial, name, thickness, tip_load, tractions"},
+        BadCase{"ElementsOutOfRange", edit("[4, 40]", "[0, 40]"), 
+                "<string>:11: solid.plates[0].elements: value [0, 40]: element 0 out of range; allowed: numbers in [1, 1000]"},
+        BadCase{"DegreeThree", edit("      elements: [4, 40]", "      elements: [4, 40]\n      degree: 3"), 
+                "<string>:12: solid.plates[0].degree: value 3: out of range; allowed: integers in [1, 2]"},
+        BadCase{"ClampedNamesNoEdge", edit("      elements: [4, 40]", "      elements: [4, 40]\n      clamped: [bottom, middle]"), 
+                "<string>:12: solid.plates[0].clamped: value [bottom, middle]: 'middle' names no edge; allowed: any of left, right, bottom, top"},
+        BadCase{"ClampedEmpty", edit("      elements: [4, 40]", "      elements: [4, 40]\n      clamped: []"), 
+                "<string>:12: solid.plates[0].clamped: value []: at least one edge must be clamped; allowed: any of left, right, bottom, top"},
+        BadCase{"PlateOutsideTank", edit("[0.15, 0.0]", "[0.2995, 0.0]"), 
+                "<string>:10: solid.plates[0].base_center: value [0.2995, 0.0]: plate [0.298, 0.301] x [0, 0.08] m does not fit in the tank [0, 0.3] x [0, 0.25] m"},
+        BadCase{"PlateTooTall", edit("height: 0.08", "height: 0.3"), 
+                "<string>:10: solid.plates[0].base_center: value [0.15, 0.0]: plate [0.1485, 0.1515] x [0, 0.3] m does not fit in the tank [0, 0.3] x [0, 0.25] m"},
+        BadCase{"PlatesOverlap", std::string(kGood) + "    - name: second\n      thickness: 0.003\n      height: 0.05\n      base_center: [0.151, 0.02]\n      elements: [2, 20]\n", 
+                "<string>:15: solid.plates[1].base_center: value [0.151, 0.02]: plate 'second' overlaps plate 'plate' ([0.1485, 0.1515] x [0, 0.08] m)"},
+        BadCase{"DuplicateName", std::string(kGood) + "    - name: plate\n      thickness: 0.003\n      height: 0.05\n      base_center: [0.10, 0.0]\n      elements: [2, 20]\n", 
+                "<string>:12: solid.plates[1].name: value plate: plate name 'plate' is used twice"},
+        BadCase{"PoissonHalf", edit("poisson_ratio: 0.3", "poisson_ratio: 0.5"), 
+                "<string>:3: solid.material.poisson_ratio: value 0.5: out of range; allowed: numbers in [0, 0.5)"},
+        BadCase{"NegativeModulus", edit("youngs_modulus: 1.0e7", "youngs_modulus: -1.0e7"), 
+                "<string>:3: solid.material.youngs_modulus: value -1.0e7: out of range; allowed: numbers in (0, inf)"},
+        BadCase{"ThetaBelowStability", edit("theta: 1.42", "theta: 1.2"), 
+                "<string>:4: solid.integrator.theta: value 1.2: out of range; allowed: numbers in [1.37, 2]"},
+        BadCase{"ThetaWithNewmark", edit("type: wilson_theta", "type: newmark"), 
+                "<string>:4: solid.integrator.theta: unknown key 'theta'; allowed here: type"},
+        BadCase{"UnknownIntegrator", edit("type: wilson_theta, theta: 1.42", "type: runge_kutta"), 
+                "<string>:4: solid.integrator.type: value runge_kutta: not allowed; allowed: wilson_theta, newmark, generalized_alpha"},
+        BadCase{"RatioAndCoefficients", edit("{ratio: 0.08}", "{ratio: 0.08, alpha: 1.0}"), 
+                "<string>:5: solid.damping.alpha: value 1.0: give either ratio (with frequencies or frequency) or the coefficients alpha and beta, not both"},
+        BadCase{"FrequenciesDescending", edit("{ratio: 0.08}", "{ratio: 0.08, frequencies: [35.0, 5.0]}"), 
+                "<string>:5: solid.damping.frequencies: value [35.0, 5.0]: the second frequency must be larger than the first"},
+        BadCase{"NeoHookeanPlaneStress", edit("plane: strain\n  material: {model: saint_venant_kirchhoff", "plane: stress\n  material: {model: neo_hookean"), 
+                "<string>:3: solid.material.model: value neo_hookean: neo_hookean is implemented for plane strain only; allowed with plane: stress: saint_venant_kirchhoff"},
+        BadCase{"ThicknessNotANumber", edit("thickness: 0.003", "thickness: thin"), 
+                "<string>:8: solid.plates[0].thickness: value thin: expected a number"},
+        BadCase{"NoPlates", edit("  plates:\n    - name: plate\n      thickness: 0.003\n      height: 0.08\n      base_center: [0.15, 0.0]\n      elements: [4, 40]\n", "  plates: []\n"), 
+                "<string>:6: solid.plates: value []: at least one plate is required"},
+        BadCase{"BothReleaseKinds", edit("      elements: [4, 40]", "      elements: [4, 40]\n      initial: {release_tip_load: [0.01, 0], release_tip_deflection: 0.002}"), 
+                "<string>:12: solid.plates[0].initial.release_tip_deflection: value 0.002: give release_tip_load or release_tip_deflection, not both"}),
+    [](const auto& info) { return std::string(info.param.label); });

@@ -1,0 +1,51 @@
+// Static validation (PHYSICS.md section 6): the cantilever under uniform
+// pressure and the elastica under a dead tip load.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "plate_fixtures.h"
+
+using seiche::Vec2;
+
+using namespace seiche::solid;
+using namespace seiche::solid::testing;
+
+// Tip deflection per Pa of pressure on one face, plane strain, small load:
+// q L^4 / (8 E' I) = 2.071e-4 m/Pa. Biquadratic 2 x 40 is converged (the
+// shear correction of the 3 mm x 80 mm plate is below 0.1 %).
+TEST(SolidStatics, CantileverUnderUniformPressure) {
+  SolidParams s = paper_params(2, 40, 2);
+  const double p = 0.01;  // Pa: small, linear regime
+  s.plates[0].tractions = {{PlateEdge::left, Vec2(p, 0.0)}};
+  PlateSystem plate(s, 0, common_with_gravity(0.0));
+  plate.solve_static(0.0);
+  const double per_pa = plate.tip_displacement().x() / p;
+  EXPECT_NEAR(per_pa, 2.071e-4, 0.01 * 2.071e-4);
+  // And the tip line load: P L^3 / (3 E' I) = 6.903e-3 m per N/m.
+  SolidParams s2 = paper_params(2, 40, 2);
+  s2.plates[0].tip_load = Vec2(1e-4, 0.0);
+  PlateSystem plate2(s2, 0, common_with_gravity(0.0));
+  plate2.solve_static(0.0);
+  EXPECT_NEAR(plate2.tip_displacement().x() / 1e-4, 6.903e-3, 0.01 * 6.903e-3);
+}
+
+// Elastica: dead horizontal tip load P on a slender cantilever (L/t = 100),
+// P L^2 / EI = 1, 2, 5, 10; shortening u/L and deflection w/L within 1 %.
+TEST(SolidStatics, ElasticaUnderDeadTipLoad) {
+  SolidParams s = paper_params(2, 100, 2);
+  s.plates[0].thickness = 0.0008;
+  const double L = s.plates[0].height;
+  const double ei = bending_stiffness(s, s.plates[0].thickness);
+  PlateSystem plate(s, 0, common_with_gravity(0.0));
+  const double k[4] = {1, 2, 5, 10};
+  const double u_ref[4] = {0.05643, 0.16064, 0.38763, 0.55500};
+  const double w_ref[4] = {0.30172, 0.49346, 0.71379, 0.81061};
+  for (int i = 0; i < 4; ++i) {
+    plate.set_tip_load(Vec2(k[i] * ei / (L * L), 0.0));
+    plate.solve_static(0.0, Vec2::Zero(), 4);
+    const Vec2 d = plate.tip_displacement();
+    EXPECT_NEAR(d.x() / L, w_ref[i], 0.01 * w_ref[i]) << "P L^2/EI = " << k[i];
+    EXPECT_NEAR(-d.y() / L, u_ref[i], 0.01 * u_ref[i]) << "P L^2/EI = " << k[i];
+  }
+}
