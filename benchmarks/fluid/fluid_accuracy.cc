@@ -45,6 +45,8 @@ double run(FluidModel& m, double t_end, double every, Levels& rec) {
     m.step(t, dt);
     t += dt;
   }
+  rec.time.push_back(t);
+  m.record(rec);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
 }
 

@@ -77,7 +77,8 @@ double FluidModel::water_level(double x) const {
     const double c = colour(yc);
     if (c >= 0.5) {
       const double s = (0.5 - c_prev) / (c - c_prev);
-      return std::max(0.0, y_prev + s * (yc - y_prev));
+      // Water against the lid: the lid's images would continue the water above it.
+      return std::clamp(y_prev + s * (yc - y_prev), 0.0, tank_.height);
     }
     y_prev = yc;
     c_prev = c;
@@ -210,11 +211,16 @@ void FluidModel::describe(std::ostream& os) const {
      << ")\n"
      << "  c0                   " << eos_.c0 << " m/s" << (params_.sound_speed > 0.0 ? "" : " (auto: 10 sqrt(g H))")
      << ", B = " << eos_.stiffness() << " Pa, gamma = " << eos_.gamma << "\n"
-     << "  viscosity            "
-     << (params_.viscosity.model == ViscosityParams::Model::laminar
-             ? "laminar, nu = " + std::to_string(params_.viscosity.nu) + " m^2/s"
-             : "artificial, alpha = " + std::to_string(params_.viscosity.alpha) +
-                   ", beta = " + std::to_string(params_.viscosity.beta))
+     << "  viscosity            ";
+  if (params_.viscosity.model == ViscosityParams::Model::laminar)
+    os << "laminar, nu = " << params_.viscosity.nu << " m^2/s\n";
+  else
+    os << "artificial, alpha = " << params_.viscosity.alpha << ", beta = " << params_.viscosity.beta
+       << ", eta^2 = " << params_.viscosity.eta2 << " h^2\n";
+  os << "  xsph, delta, shepard " << params_.xsph << ", " << params_.delta << ", every " << params_.shepard_every
+     << " steps\n"
+     << "  wall images          "
+     << (params_.wall_pressure == FluidParams::WallPressure::hydrostatic ? "hydrostatic pressure" : "mirror pressure")
      << "\n"
      << "  dt limits            CFL " << lim.cfl << " s, force " << lim.force << " s, viscous " << lim.viscous
      << " s (cfl = " << params_.cfl << ")\n"

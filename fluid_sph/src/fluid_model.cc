@@ -178,7 +178,9 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   all_vy_.resize(n);
   all_rho_.resize(n);
   all_src_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  const long n_real = static_cast<long>(n);
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long i = 0; i < n_real; ++i) {
     all_x_[i] = pos_[i].x();
     all_y_[i] = pos_[i].y();
     all_vx_[i] = vel_[i].x();

@@ -130,10 +130,14 @@ TEST(FluidValidation, FreeSloshingPaperSettings) {
 
 TEST(FluidValidation, FreeSloshingLowDissipation) {
   FluidParams p = ftest::paper_tank(0.003);
+  // Low dissipation as DualSPHysics users set it: alpha = 0.02 with delta-SPH
+  // (without delta, alpha = 0.02 lets the pressure noise throw particles off
+  // the surface within 0.25 s at this resolution).
   p.viscosity.alpha = 0.02;
   p.viscosity.beta = 0.0;
+  p.delta = 0.1;
   const SloshResult r = free_sloshing(p, 3.0);
-  std::printf("free sloshing, alpha = 0.02, dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%), zeta = %.4f, peak ratio/cycle %.3f\n",
+  std::printf("free sloshing, alpha = 0.02, delta = 0.1, dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%), zeta = %.4f, peak ratio/cycle %.3f\n",
               r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.damping_ratio, r.peak_ratio);
   EXPECT_NEAR(r.frequency, 1.425, 0.02 * 1.425);
   EXPECT_GT(r.peak_ratio, 0.5);

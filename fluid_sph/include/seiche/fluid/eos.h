@@ -35,7 +35,11 @@ struct TaitEos {
   double density(double p) const { return rho0 * std::pow(1.0 + p / stiffness(), 1.0 / gamma); }
 
   /// Local sound speed (m/s).
-  double sound_speed(double rho) const { return c0 * std::pow(rho / rho0, 0.5 * (gamma - 1.0)); }
+  double sound_speed(double rho) const {
+    const double ratio = rho / rho0;
+    if (gamma == 7.0) return c0 * ratio * ratio * ratio;  // hot path: no pow()
+    return c0 * std::pow(ratio, 0.5 * (gamma - 1.0));
+  }
 
   /// e(rho) = B [ rho^(gamma-1) / ((gamma-1) rho0^gamma) + 1/rho - gamma / ((gamma-1) rho0) ] (J/kg), e(rho0) = 0.
   double internal_energy(double rho) const {
