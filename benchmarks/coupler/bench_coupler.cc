@@ -19,7 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,22 +31,17 @@ using namespace seiche::coupling;
 
 namespace {
 
-std::vector<int> parse_list(const std::string& s) {
-  std::vector<int> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(std::stoi(item));
-  return out;
-}
-
-// Boundary nodes of the plate outline, counter-clockwise, nx x ny edges.
-std::vector<Vec2> outline(const Vec2& corner, double w, double h, int nx, int ny) {
-  std::vector<Vec2> p;
-  for (int i = 0; i < nx; ++i) p.push_back(corner + Vec2(w * i / nx, 0.0));
-  for (int j = 0; j < ny; ++j) p.push_back(corner + Vec2(w, h * j / ny));
-  for (int i = nx; i > 0; --i) p.push_back(corner + Vec2(w * i / nx, h));
-  for (int j = ny; j > 0; --j) p.push_back(corner + Vec2(0.0, h * j / ny));
-  return p;
+// "1,2,4" -> {1, 2, 4}
+std::vector<int> int_list(const std::string& text) {
+  std::vector<int> values;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find(',', at);
+    if (end == std::string::npos) end = text.size();
+    values.push_back(std::stoi(text.substr(at, end - at)));
+    at = end + 1;
+  }
+  return values;
 }
 
 // Each boundary node: mass m on a spring k to its rest position, implicit
@@ -102,18 +97,17 @@ class LumpedPlate final : public Structure {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int n_steps = 400;
-  std::vector<int> threads{1, 2}, scales{1, 4};
-  for (int a = 1; a + 1 < argc; a += 2) {
-    const std::string key = argv[a];
-    if (key == "--steps") n_steps = std::atoi(argv[a + 1]);
-    else if (key == "--threads") threads = parse_list(argv[a + 1]);
-    else if (key == "--scales") scales = parse_list(argv[a + 1]);
-    else {
-      std::fprintf(stderr, "unknown option %s\n", key.c_str());
+  std::map<std::string, std::string> options{{"--steps", "400"}, {"--threads", "1,2"}, {"--scales", "1,4"}};
+  for (int a = 1; a < argc; a += 2) {
+    auto it = options.find(argv[a]);
+    if (it == options.end() || a + 1 >= argc) {
+      std::fprintf(stderr, "usage: coupler_bench [--steps N] [--threads 1,2] [--scales 1,4]\n");
       return 2;
     }
+    it->second = argv[a + 1];
   }
+  const int n_steps = std::stoi(options["--steps"]);
+  const std::vector<int> threads = int_list(options["--threads"]), scales = int_list(options["--scales"]);
   SceneCommon common;
   common.tank.length = 0.30;
   common.tank.height = 0.25;
@@ -146,7 +140,8 @@ int main(int argc, char** argv) {
           const double n_nodes = 2.0 * (nx + ny);
           const double m_node = plate_mass / n_nodes;
           const double omega = 2.0 * M_PI * 9.0;
-          plate = std::make_shared<LumpedPlate>(outline(corner, w, h, nx, ny), m_node, m_node * omega * omega);
+          plate = std::make_shared<LumpedPlate>(rectangle_outline(corner, Vec2(w, h), nx, ny), m_node,
+                                                m_node * omega * omega);
         }
         BodyForce body;
         CoupledModel model({fluid, fluid}, {{nullptr, plate}}, CouplingParams{}, body);

@@ -266,10 +266,14 @@ void CoupledModel::step(double t, double dt) {
     }
     energy_.work_gravity_fluid += w_g;
     energy_.work_table_fluid += w_table;
+    // Work of a force held over a leap-frog step: f . v_{n+1/2} dt, with the
+    // half-step velocity after the correction (not the displacement, which
+    // also holds the fluid's XSPH shift that the kinetic energy does not see).
+    const auto& v_half = fluid.velocities();
     for (std::size_t j = 0; j < contacts_.size(); ++j) {
       if (lambda_[j] == 0.0) continue;
       const std::size_t i = contacts_[j].particle;
-      energy_.work_contact_fluid += lambda_[j] * contacts_[j].normal.dot(x_trial[i] + dx[j] - x0[i]);
+      energy_.work_contact_fluid += lambda_[j] * dt * contacts_[j].normal.dot(v_half[i] + dx[j] / dt);
     }
     for (std::size_t k = 0; k < structures_.size(); ++k) {
       const Structure& s = *structure_ptrs_[k];

@@ -47,6 +47,17 @@ std::vector<Vec2> RigidWall::rectangle(const Vec2& corner, const Vec2& size, dou
           corner + size.y() * ey};
 }
 
+std::vector<Vec2> rectangle_outline(const Vec2& corner, const Vec2& size, int nx, int ny) {
+  SEICHE_CHECK(nx >= 1 && ny >= 1, "a rectangle outline needs at least one edge per side");
+  std::vector<Vec2> p;
+  const double w = size.x(), h = size.y();
+  for (int i = 0; i < nx; ++i) p.push_back(corner + Vec2(w * i / nx, 0.0));
+  for (int j = 0; j < ny; ++j) p.push_back(corner + Vec2(w, h * j / ny));
+  for (int i = nx; i > 0; --i) p.push_back(corner + Vec2(w * i / nx, h));
+  for (int j = ny; j > 0; --j) p.push_back(corner + Vec2(0.0, h * j / ny));
+  return p;
+}
+
 void RigidWall::solve_step(double t, double dt, const std::vector<NodalLoad>&) {
   // The motion is prescribed: loads change nothing (they are the wall's reaction).
   d_new_ = motion_.displacement(t + dt);

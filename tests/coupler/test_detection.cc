@@ -16,17 +16,6 @@ using seiche::coupling::testing::ScriptedStructure;
 
 namespace {
 
-// Counter-clockwise boundary of a w x h rectangle at `corner`, with nx edges
-// along the horizontal sides and ny along the vertical ones.
-std::vector<Vec2> plate_outline(const Vec2& corner, double w, double h, int nx, int ny) {
-  std::vector<Vec2> p;
-  for (int i = 0; i < nx; ++i) p.push_back(corner + Vec2(w * i / nx, 0.0));
-  for (int j = 0; j < ny; ++j) p.push_back(corner + Vec2(w, h * j / ny));
-  for (int i = nx; i > 0; --i) p.push_back(corner + Vec2(w * i / nx, h));
-  for (int j = ny; j > 0; --j) p.push_back(corner + Vec2(0.0, h * j / ny));
-  return p;
-}
-
 ScriptedParticles one_particle(const Vec2& from, const Vec2& to) {
   ScriptedParticles ps;
   ps.add(to, Vec2::Zero(), 1e-3);
@@ -41,7 +30,7 @@ TEST(Detection, GridEqualsBruteForceOnRandomData) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   // A vertical 3 mm x 100 mm plate standing at x = 0.1, bending over the step
   // (tip moves up to 2 mm), and a rigid wedge moving through the scene.
-  ScriptedStructure plate(plate_outline(Vec2(0.1, 0.0), 0.003, 0.1, 2, 40));
+  ScriptedStructure plate(rectangle_outline(Vec2(0.1, 0.0), Vec2(0.003, 0.1), 2, 40));
   for (std::size_t k = 0; k < plate.x_new.size(); ++k) {
     const double y = plate.x_old[k].y();
     plate.x_old[k].x() += 0.001 * (y / 0.1) * (y / 0.1);

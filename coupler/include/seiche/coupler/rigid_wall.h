@@ -26,6 +26,11 @@ struct RigidMotion {
   Vec2 velocity(double t) const;      ///< m/s
 };
 
+/// Counter-clockwise boundary nodes of a rectangle with lower-left corner
+/// `corner` and `size` (m): nx equal edges along each horizontal side, ny along
+/// each vertical one (2 (nx + ny) nodes, starting at the corner).
+std::vector<Vec2> rectangle_outline(const Vec2& corner, const Vec2& size, int nx, int ny);
+
 class RigidWall final : public Structure {
  public:
   /// `vertices`: closed polygon, counter-clockwise (m), at t = 0. Edges longer
