@@ -4,12 +4,16 @@
 # 8 % Rayleigh damping (fitted at the plate's first two natural frequencies, as the
 # paper does not say where), clamped at the floor at x = 0.15 m, in a 0.30 x 0.25 m tank.
 # Tank frame: the plate feels g - a_table(t) e_x; the tip displacement is relative to the tank.
+# The pulse starts 1 us after t = 0: the table is at rest at t = 0 and the B/C1
+# acceleration jumps to a_p cos(phi) at once; the plate's static start solves the
+# equilibrium under the body force at t = 0, which must be gravity alone (a start
+# at exactly 0 would pre-bend the plate by the pulse's first value; docs/reproduction.md).
 name: pulse_b_dry
 time: {end: 2.0, dt: 5.0e-4}
 tank: {length: 0.30, height: 0.25}
 gravity: [0, -9.81]
 output: {timeseries_interval: 0, snapshot_interval: 0.05}
-excitation: {type: pulse_b, period: 0.6, amplitude: 1.57}
+excitation: {type: pulse_b, period: 0.6, amplitude: 1.57, start: 1.0e-6}
 solid:
   plane: strain
   material: {model: saint_venant_kirchhoff, youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}

@@ -5,12 +5,16 @@
 # alpha = 1, beta = 0.2, eta^2 = 0.001 h^2, XSPH eps = 0.005 (PHYSICS.md section 3).
 # The paper gives no sound speed: c0 = 10 sqrt(g H) = 9.9 m/s (auto).
 # Output: water levels at the left and right walls (water_level_left/right).
+# The pulse starts 1 us after t = 0: the table is at rest at t = 0 and the B/C1
+# acceleration jumps to a_p cos(phi) at once; the plate's static start solves the
+# equilibrium under the body force at t = 0, which must be gravity alone (a start
+# at exactly 0 would pre-bend the plate by the pulse's first value; docs/reproduction.md).
 name: pulse_c1_water
 time: {end: 2.0}
 tank: {length: 0.30, height: 0.25}
 gravity: [0, -9.81]
 output: {timeseries_interval: 0.001, snapshot_interval: 0.05}
-excitation: {type: pulse_c, n: 1, period: 0.6, amplitude: 1.57}
+excitation: {type: pulse_c, n: 1, period: 0.6, amplitude: 1.57, start: 1.0e-6}
 fluid:
   density: 1000
   dx: 0.0015

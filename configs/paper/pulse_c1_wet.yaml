@@ -10,12 +10,16 @@
 # contact (paper section 2.3), coupler defaults. Tank frame: every body feels
 # g - a_table(t) e_x; displacements are relative to the tank.
 # Coarser and faster: --set fluid.dx=0.003 (see docs/reproduction.md).
+# The pulse starts 1 us after t = 0: the table is at rest at t = 0 and the B/C1
+# acceleration jumps to a_p cos(phi) at once; the plate's static start solves the
+# equilibrium under the body force at t = 0, which must be gravity alone (a start
+# at exactly 0 would pre-bend the plate by the pulse's first value; docs/reproduction.md).
 name: pulse_c1_wet
 time: {end: 2.0}
 tank: {length: 0.30, height: 0.25}
 gravity: [0, -9.81]
 output: {timeseries_interval: 0.0005, snapshot_interval: 0.02}
-excitation: {type: pulse_c, n: 1, period: 0.6, amplitude: 1.57}
+excitation: {type: pulse_c, n: 1, period: 0.6, amplitude: 1.57, start: 1.0e-6}
 solid:
   plane: strain
   material: {model: saint_venant_kirchhoff, youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}
