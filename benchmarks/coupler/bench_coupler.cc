@@ -9,10 +9,12 @@
 // The deal.II plate is not used: its Newton solve is the solid's cost, and
 // the coupler's compliance calls reuse its factorisation.
 //
-//   coupler_bench [--steps N] [--threads 1,2] [--scales 1,4]
+//   coupler_bench [--steps N] [--threads 1,2] [--scales 1,4] [--fluid 1|0]
 //
 // Prints, per case: invaders and passes per step, ms per step of the fluid
 // (begin + end), detection, block and bookkeeping, and the coupler's share.
+// A second table is a synthetic worst case without SPH: a particle lattice
+// whose band next to the plate is pushed into it every step.
 #include <omp.h>
 
 #include <chrono>
@@ -94,10 +96,60 @@ class LumpedPlate final : public Structure {
   std::vector<Vec2> u_old_, v_old_, u_new_, v_new_;
 };
 
+// Lattice particles that all move by a fixed shift each step (no SPH): those
+// within one spacing of the plate's faces are pushed into it, so every step
+// has a full face of invaders.
+class Lattice final : public ParticleSystem {
+ public:
+  Lattice(double dx, const Vec2& plate_corner, double w, double h) {
+    const double m = 1000.0 * dx * dx;
+    for (double y = 0.5 * dx; y < 0.10; y += dx)
+      for (double x = 0.5 * dx; x < 0.30; x += dx) {
+        const Vec2 p(x, y);
+        const bool inside_band = y < h + dx && x > plate_corner.x() - dx && x < plate_corner.x() + w + dx;
+        if (x > plate_corner.x() - 0.25 * dx && x < plate_corner.x() + w + 0.25 * dx && y < h + 0.25 * dx)
+          continue;  // no particle inside the plate
+        x_.push_back(p);
+        // Into the plate from both sides (and down onto its top), 1 % of dx.
+        Vec2 shift = Vec2::Zero();
+        if (inside_band) {
+          if (y > h) shift = Vec2(0.0, -0.01 * dx - (y - h));
+          else shift = x < plate_corner.x() ? Vec2(plate_corner.x() - x + 0.01 * dx, 0.0)
+                                             : Vec2(plate_corner.x() + w - x - 0.01 * dx, 0.0);
+        }
+        shift_.push_back(shift);
+      }
+    x_old_ = x_;
+    v_.assign(x_.size(), Vec2::Zero());
+    m_.assign(x_.size(), m);
+    base_ = x_;
+  }
+  std::size_t n_particles() const override { return x_.size(); }
+  const std::vector<Vec2>& positions_old() const override { return x_old_; }
+  const std::vector<Vec2>& positions() const override { return x_; }
+  const std::vector<Vec2>& velocities() const override { return v_; }
+  const std::vector<double>& masses() const override { return m_; }
+  void begin_step(double, double) override {
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      x_old_[i] = base_[i];
+      x_[i] = base_[i] + shift_[i];
+    }
+  }
+  void correct(std::size_t i, const Vec2& dx, const Vec2&) override { x_[i] += dx; }
+  void add_force(std::size_t, const Vec2&) override {}
+  void set_barriers(const std::vector<Barrier>&) override {}
+  void end_step(double, double) override {}
+  double stable_dt() const override { return 2e-5; }
+
+ private:
+  std::vector<Vec2> x_, x_old_, v_, base_, shift_;
+  std::vector<double> m_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> options{{"--steps", "400"}, {"--threads", "1,2"}, {"--scales", "1,4"}};
+  std::map<std::string, std::string> options{{"--steps", "400"}, {"--threads", "1,2"}, {"--scales", "1,4"}, {"--fluid", "1"}};
   for (int a = 1; a < argc; a += 2) {
     auto it = options.find(argv[a]);
     if (it == options.end() || a + 1 >= argc) {
@@ -123,6 +175,7 @@ int main(int argc, char** argv) {
   std::printf("| ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   for (int scale : scales) {
     const double dx = 0.0015 / std::sqrt(static_cast<double>(scale));
+    if (options["--fluid"] == "0") break;
     for (int nt : threads) {
       for (const std::string kind : {"rigid", "compliant"}) {
         fluid::FluidParams p;
@@ -171,6 +224,40 @@ int main(int argc, char** argv) {
                     100.0 * (de + bl + ot) / fl);
         std::fflush(stdout);
       }
+    }
+  }
+  // Synthetic: the same plate, a lattice of particles that all stay put except
+  // the band next to the plate, which is pushed in every step.
+  std::printf("\n# synthetic worst case: every particle within dx of the plate invades every step (no SPH)\n");
+  std::printf("| particles | dx (mm) | plate | invaders/step | passes/step | detection ms | block ms | other ms |\n");
+  std::printf("| ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: |\n");
+  for (int scale : scales) {
+    const double dx = 0.0015 / std::sqrt(static_cast<double>(scale));
+    for (const std::string kind : {"rigid", "compliant"}) {
+      auto lattice = std::make_shared<Lattice>(dx, corner, w, h);
+      const int nx = 4 * static_cast<int>(std::sqrt(scale)), ny = 40 * static_cast<int>(std::sqrt(scale));
+      std::shared_ptr<Structure> plate;
+      if (kind == "rigid") {
+        plate = std::make_shared<RigidWall>("plate", plate_polygon, RigidMotion{}, h / ny);
+      } else {
+        // Stiff node springs (1e8 N/m per m), so that the plate does not
+        // simply move away from the scripted particles; its compliance is
+        // then of the order of the invaders' own 1 / k_i.
+        const double m_node = 2000.0 * w * h / (2.0 * (nx + ny));
+        plate = std::make_shared<LumpedPlate>(rectangle_outline(corner, Vec2(w, h), nx, ny), m_node, 1e8);
+      }
+      CoupledModel model({nullptr, lattice}, {{nullptr, plate}}, CouplingParams{}, BodyForce{});
+      long invaders = 0, passes = 0;
+      for (int k = 0; k < n_steps; ++k) {
+        model.step(k * 2e-5, 2e-5);
+        invaders += model.last_report().n_invaders;
+        passes += model.last_report().contact_passes;
+      }
+      const auto& tm = model.timing();
+      std::printf("| %zu | %.3f | %s | %.1f | %.2f | %.3f | %.3f | %.3f |\n", lattice->n_particles(), dx * 1e3,
+                  kind.c_str(), double(invaders) / n_steps, double(passes) / n_steps, tm.detection / n_steps * 1e3,
+                  tm.block / n_steps * 1e3, tm.other / n_steps * 1e3);
+      std::fflush(stdout);
     }
   }
   return 0;

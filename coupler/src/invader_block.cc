@@ -87,6 +87,18 @@ BlockSolution solve_invader_block(const std::vector<Contact>& contacts,
 
   const double r_tol = 1e-12 * std::max(b.cwiseAbs().maxCoeff(), 1e-300);
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(n);
+  // A rigid structure (zero compliance) leaves A diagonal: the contacts do
+  // not interact and each is active exactly when it penetrates.
+  if ((A - Eigen::MatrixXd(A.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0) {
+    sol.active_set_iterations = 1;
+    for (int j = 0; j < n; ++j) {
+      sol.lambda[j] = std::max(0.0, b(j)) / A(j, j);
+      if (sol.lambda[j] > 0.0) ++sol.n_active;
+      sol.particle_dx[j] = sol.lambda[j] / invader_stiffness(masses[contacts[j].particle], dt) * contacts[j].normal;
+    }
+    sol.loads = contact_loads(contacts, sol.lambda);
+    return sol;
+  }
   std::vector<char> active(n), next(n);
   for (int i = 0; i < n; ++i) active[i] = b(i) > 0.0;
   bool converged = false;
