@@ -6,7 +6,8 @@
 // support, and the contact forces must carry the hydrostatic load:
 //   F_x = rho g (h_left^2 - h_right^2) / 2 = 31.39 N/m.
 // Coarse resolution for the test budget: dx = 6 mm (about 650 particles),
-// 1 s of simulated time (about 20 s on 2 idle cores).
+// 1 s of simulated time: 46 s of CPU time measured (2.5 min wall on the
+// 2-core machine at load 11; the ctest timeout leaves room for such a load).
 #include <gtest/gtest.h>
 
 #include <cmath>
