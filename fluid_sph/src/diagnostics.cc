@@ -134,7 +134,7 @@ std::int64_t FluidModel::n_pair_interactions() const {
       if (dx * dx + dy * dy < sup2) ++total;
     });
   }
-  return total;
+  return total - static_cast<std::int64_t>(pos_.size());  // without the particle itself
 }
 
 std::vector<int> FluidModel::interacting_partners(std::size_t i) const {
@@ -228,6 +228,24 @@ void FluidModel::describe(std::ostream& os) const {
   os.flags(flags);
 }
 
+namespace {
+
+// Centred moving average over a time window (s), by prefix sums.
+std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& y, double window) {
+  const std::size_t n = y.size();
+  std::vector<double> prefix(n + 1, 0.0), out(n);
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + y[i];
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (t[lo] < t[i] - 0.5 * window) ++lo;
+    while (hi < n && t[hi] <= t[i] + 0.5 * window) ++hi;
+    out[i] = (prefix[hi] - prefix[lo]) / static_cast<double>(hi - lo);
+  }
+  return out;
+}
+
+}  // namespace
+
 void FluidModel::finish(MetaSink& meta, const std::vector<double>& time,
                         const std::vector<std::pair<std::string, std::vector<double>>>& series) const {
   meta.put("fluid_n_particles", static_cast<double>(pos_.size()), "1");
@@ -241,10 +259,19 @@ void FluidModel::finish(MetaSink& meta, const std::vector<double>& time,
     // About the record's mean level: the measured first sloshing frequency
     // and the damping of the wall-gauge oscillation.
     const double level = analysis::mean_over_window(time, s.second, time.front(), time.back());
-    if (auto f = analysis::dominant_frequency_crossings(time, s.second, level))
+    // Mean crossings of the gauge smoothed by a centred 50 ms moving average
+    // (a symmetric filter: crossing times are not shifted; particle noise on a
+    // weakly damped gauge would otherwise add spurious crossings). The
+    // spectral peak is reported beside it; on a few strongly damped cycles it
+    // is biased (+2 % on 4 cycles with zeta = 0.08).
+    const std::vector<double> smooth = moving_average(time, s.second, 0.05);
+    if (auto f = analysis::dominant_frequency_crossings(time, smooth, level))
       meta.put("measured_sloshing_frequency", *f, "Hz");
+    if (auto f = analysis::dominant_frequency_dft(time, s.second, 0.3, 5.0))
+      meta.put("measured_sloshing_frequency_dft", *f, "Hz");
     analysis::PeakOptions opt;
-    opt.min_prominence = 0.1 * params_.dx;  // ignore particle-noise ripples
+    opt.min_prominence = 0.25 * params_.dx;  // ignore particle-noise ripples
+    opt.min_separation = 0.5 / 1.5;          // at most one peak per half of a first-mode period
     if (auto z = analysis::damping_ratio_log_decrement(time, s.second, level, opt)) {
       meta.put("sloshing_damping_ratio", *z, "1");
       meta.put("sloshing_peak_ratio_per_cycle", std::exp(-2.0 * M_PI * *z / std::sqrt(1.0 - *z * *z)), "1");

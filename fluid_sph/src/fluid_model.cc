@@ -284,6 +284,8 @@ void FluidModel::force_loop() {
   const double eps = params_.xsph;
   const double delta_hc0 = params_.delta * h * eos_.c0;
   const bool use_delta = params_.delta > 0.0;
+  const double rho0_over_c02 = eos_.rho0 / (eos_.c0 * eos_.c0);
+  const double bx = body_now_.x(), by = body_now_.y();
   const int nx = grid_.nx(), ny = grid_.ny();
   const std::vector<int>& cell_of = grid_.cell_index();
   const double* sx = s_x_.data();
@@ -350,7 +352,12 @@ void FluidModel::force_loop() {
           ay += fv * dvy;
           mu_max = std::max(mu_max, h * std::abs(vr) / (r2 + eta2));
         }
-        if (use_delta) drho -= delta_hc0 * 2.0 * (rhoj - rhoi) * fr * r2 / (r2 + eta2) * mj / rhoj;
+        if (use_delta) {
+          // Density difference minus its hydrostatic part rho0 b . (x_j - x_i) / c0^2
+          // (linearised Fourtakas et al. 2019), so a column at rest is not diffused.
+          const double diff = (rhoj - rhoi) + rho0_over_c02 * (bx * dx + by * dy);
+          drho -= delta_hc0 * 2.0 * diff * fr * r2 / (r2 + eta2) * mj / rhoj;
+        }
         const double wx = mj * inv_rho_bar * w;
         xx -= wx * dvx;
         xy -= wx * dvy;
@@ -364,6 +371,7 @@ void FluidModel::force_loop() {
 }
 
 void FluidModel::compute_rates(double t) {
+  body_now_ = body_(t);
   build_neighbour_data(rho_eval_, t);
   const auto t0 = Clock::now();
   const bool laminar = params_.viscosity.model == ViscosityParams::Model::laminar;

@@ -95,6 +95,7 @@ namespace {
 
 struct SloshResult {
   double frequency = 0.0;
+  double frequency_dft = 0.0;
   double damping_ratio = 0.0;
   double peak_ratio = 0.0;
 };
@@ -112,6 +113,9 @@ SloshResult free_sloshing(const FluidParams& base, double t_end) {
   m.finish(meta, rec.time, rec.as_list());
   SloshResult r;
   r.frequency = meta.values.count("measured_sloshing_frequency") ? meta.values["measured_sloshing_frequency"] : 0.0;
+  r.frequency_dft = meta.values.count("measured_sloshing_frequency_dft")
+                              ? meta.values["measured_sloshing_frequency_dft"]
+                              : 0.0;
   r.damping_ratio = meta.values.count("sloshing_damping_ratio") ? meta.values["sloshing_damping_ratio"] : -1.0;
   r.peak_ratio = meta.values.count("sloshing_peak_ratio_per_cycle") ? meta.values["sloshing_peak_ratio_per_cycle"] : 0.0;
   return r;
@@ -121,8 +125,8 @@ SloshResult free_sloshing(const FluidParams& base, double t_end) {
 
 TEST(FluidValidation, FreeSloshingPaperSettings) {
   const SloshResult r = free_sloshing(ftest::paper_tank(0.003), 3.0);
-  std::printf("free sloshing, alpha = 1 (paper), dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%), zeta = %.4f, peak ratio/cycle %.3f\n",
-              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.damping_ratio, r.peak_ratio);
+  std::printf("free sloshing, alpha = 1 (paper), dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%; DFT %.4f), zeta = %.4f, peak ratio/cycle %.3f\n",
+              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.frequency_dft, r.damping_ratio, r.peak_ratio);
   RecordProperty("frequency_hz", std::to_string(r.frequency));
   RecordProperty("peak_ratio_per_cycle", std::to_string(r.peak_ratio));
   EXPECT_NEAR(r.frequency, 1.425, 0.02 * 1.425);
@@ -137,8 +141,8 @@ TEST(FluidValidation, FreeSloshingLowDissipation) {
   p.viscosity.beta = 0.0;
   p.delta = 0.1;
   const SloshResult r = free_sloshing(p, 3.0);
-  std::printf("free sloshing, alpha = 0.02, delta = 0.1, dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%), zeta = %.4f, peak ratio/cycle %.3f\n",
-              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.damping_ratio, r.peak_ratio);
+  std::printf("free sloshing, alpha = 0.02, delta = 0.1, dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%; DFT %.4f), zeta = %.4f, peak ratio/cycle %.3f\n",
+              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.frequency_dft, r.damping_ratio, r.peak_ratio);
   EXPECT_NEAR(r.frequency, 1.425, 0.02 * 1.425);
   EXPECT_GT(r.peak_ratio, 0.5);
 }

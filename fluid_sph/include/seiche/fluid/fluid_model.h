@@ -1,6 +1,6 @@
 // Weakly-compressible SPH water in a rigid rectangular tank (seed paper
 // section 2.2, with the corrections of PHYSICS.md section 3):
-//   continuity  d rho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij   [+ delta-SPH]
+//   continuity  d rho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij   [+ delta-SPH, hydrostatic part removed]
 //   momentum    d v_i/dt   = - sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij
 //                            + b(t) + f_ext,i / m_i                 [or laminar viscosity]
 //   XSPH        d r_i/dt   = v_i + eps sum_j (m_j / rho_bar_ij) (v_j - v_i) W_ij
@@ -98,7 +98,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   /// Pressure (Pa) at a point by a first-order moving-least-squares fit of the
   /// particle pressures within 2h (exact for a linear field, e.g. hydrostatic).
   double probe_pressure(const Vec2& p) const;
-  /// Number of pair interactions (r < 2h, ghosts included) of the last force pass.
+  /// Number of pair interactions (0 < r < 2h from a real particle, images included) at the current positions.
   std::int64_t n_pair_interactions() const;
   /// Seconds spent in neighbour search (ghosts, binning, packing) and in the
   /// force loop since construction (for the benchmark).
@@ -157,6 +157,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
 
   double t_search_ = 0.0, t_force_ = 0.0;
   double a_max_ = 0.0, mu_max_ = 0.0;  // of the last force pass
+  Vec2 body_now_{0.0, 0.0};            // b(t) of the current force pass
 };
 
 /// Builds the fluid of a scene from its `fluid:` section. `structures` are
