@@ -3,7 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-SCENE="${1:-configs/dry_vibration.yaml}"
+SCENE="${1:-configs/paper/pulse_c1_wet.yaml}"
 OUT="${2:-out/main}"
 echo "== seiche run $SCENE --output $OUT"
 build/bin/seiche run "$SCENE" --output "$OUT"
