@@ -8,4 +8,4 @@ seiche_add_gtest(coupler_component_tests
 # Real SPH water (fluid_sph) against a rigid plate: no deal.II needed.
 seiche_add_gtest(coupler_validation_tests
   SOURCES test_rigid_plate_validation.cc
-  LIBS seiche_coupler seiche_fluid LABELS validation TIMEOUT 900)
+  LIBS seiche_coupler seiche_fluid LABELS validation TIMEOUT 300)

@@ -6,8 +6,9 @@
 // support, and the contact forces must carry the hydrostatic load:
 //   F_x = rho g (h_left^2 - h_right^2) / 2 = 31.39 N/m.
 // Coarse resolution for the test budget: dx = 6 mm (about 650 particles),
-// 1 s of simulated time: 46 s of CPU time measured (2.5 min wall on the
-// 2-core machine at load 11; the ctest timeout leaves room for such a load).
+// 1 s of simulated time on one fluid thread: 6.7 s wall (3.1 s CPU) measured
+// on the 2-core machine at load 10. (With 2 OpenMP threads on that loaded
+// machine it took 2.5-7 min: the threads spin waiting for each other.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,7 +43,7 @@ TEST(RigidPlateValidation, TwoCompartmentsHoldTheirLevels) {
   fluid::FluidParams p;
   p.dx = 0.006;
   p.water = {{Vec2(0.0, 0.0), Vec2(x_plate, h_left)}, {Vec2(x_plate + w, 0.0), Vec2(0.30, h_right)}};
-  p.threads = 2;
+  p.threads = 1;  // no OpenMP spin-waiting when ctest runs tests side by side
   p.delta = 0.1;  // delta-SPH keeps the coarse pressure field smooth
   auto water = std::make_shared<fluid::FluidModel>(p, common, std::vector<std::vector<Vec2>>{plate.vertices});
   CouplingParams params;
