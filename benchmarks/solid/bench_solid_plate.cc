@@ -21,6 +21,7 @@
 #include "seiche/core/analysis.h"
 #include "seiche/core/output.h"
 #include "seiche/solid/solid.h"
+#include "../../tests/solid/plate_fixtures.h"  // the paper's plate, shared with the tests
 
 using namespace seiche;
 using namespace seiche::solid;
@@ -28,16 +29,8 @@ using namespace seiche::solid;
 namespace {
 
 SolidParams plate_params(int nx, int ny, int degree, double thickness) {
-  SolidParams s;
-  s.material = {MaterialModel::saint_venant_kirchhoff, 1.0e7, 0.3, 2000.0};
-  PlateParams p;
-  p.thickness = thickness;
-  p.height = 0.08;
-  p.base_center = Vec2(0.15, 0.0);
-  p.n_thickness = nx;
-  p.n_height = ny;
-  p.degree = degree;
-  s.plates = {p};
+  SolidParams s = testing::paper_params(nx, ny, degree);
+  s.plates[0].thickness = thickness;
   return s;
 }
 

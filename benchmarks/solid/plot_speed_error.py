@@ -29,7 +29,7 @@ def main(src, dst):
             for i in sel:
                 a1.annotate(f"{int(cols['n_thickness'][i])}x{int(cols['n_height'][i])}",
                             (cols["cpu_ms_per_step"][i] * cols["steps"][i] / 1e3, abs(cols["period_error"][i]) * 100), fontsize=7)
-        sel = [i for i in range(len(cols["degree"])) if cols["degree"][i] == deg and abs(cols["dt"][i] - 2.5e-4) < 1e-12]
+        sel = sorted((i for i in range(len(cols["degree"])) if cols["degree"][i] == deg and abs(cols["dt"][i] - 2.5e-4) < 1e-12), key=lambda i: cols["dofs"][i])
         a2.loglog([cols["dofs"][i] for i in sel], [abs(cols["elastica_error"][i]) * 100 for i in sel],
                   marker + "-", label=f"Q{deg}")
     a1.set_xlabel("CPU time of 0.6 s simulated (s)")
