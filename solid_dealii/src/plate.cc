@@ -165,7 +165,7 @@ void PlateSystem::Impl::assemble(const Vec& disp, Vec* f_int, bool tangent, doub
 }
 
 Vec PlateSystem::Impl::external_force(double time) const {
-  const Vec2 b = common.body_force(time);
+  const Vec2 b = table_at_rest ? common.body_force.gravity : common.body_force(time);
   Vec f = b.x() * f_body_x + b.y() * f_body_y + f_traction;
   if (tip_load.x() != 0.0) f += tip_load.x() * f_tip_x;
   if (tip_load.y() != 0.0) f += tip_load.y() * f_tip_y;
@@ -478,6 +478,7 @@ void PlateSystem::initialize() {
   m.t_accepted = 0.0;
   m.n_steps = 0;
   m.eff_valid = false;
+  m.table_at_rest = true;  // the static start: before the table moves
   if (m.plate.static_start) m.static_solve(0.0, Vec2::Zero(), 1);
   m.tip_equilibrium_x = m.tip_of(m.u).x();
   // The stiffness-proportional damping uses the tangent of this initial
@@ -537,6 +538,7 @@ void PlateSystem::initialize() {
       m.static_solve(0.0, load, 1);
     }
   }
+  m.table_at_rest = false;
   m.initial_acceleration();
   m.u_trial = m.u;
   m.v_trial = m.v;

@@ -96,6 +96,10 @@ struct PlateSystem::Impl {
   /// Internal force (and tangent values into KT if `tangent`), strain energy if asked.
   void assemble(const Vec& disp, Vec* f_int, bool tangent, double time, double* energy) const;
   Vec external_force(double time) const;
+  /// While true, external_force() sees the table at rest (gravity only): the
+  /// static start is the equilibrium before the excitation begins, even for a
+  /// pulse whose acceleration jumps at t = 0 (B, Cn).
+  bool table_at_rest = false;
   void factorize_effective(const StepCoefficients& c, double dt);
   void newton_step(double t, double dt, const Vec& f_extra);
   void static_solve(double t, const Vec2& extra_tip, int n_increments);
