@@ -202,8 +202,12 @@ TEST_P(Schemes, StableAtHundredPeriodsPerStep) {
     spectral(reference_matrix(p, o.omega, 1e5), o.omega, 1e5, pe2, xi2, rad2);
     EXPECT_NEAR(rad2, 0.8, 1e-3);
   }
-  if (GetParam() == IntegratorType::newmark) EXPECT_NEAR(rad, 1.0, 1e-9);
-  if (GetParam() == IntegratorType::wilson_theta) EXPECT_LT(rad, 1.0);
+  if (GetParam() == IntegratorType::newmark) {
+    EXPECT_NEAR(rad, 1.0, 1e-9);
+  }
+  if (GetParam() == IntegratorType::wilson_theta) {
+    EXPECT_LT(rad, 1.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Solid, Schemes,
