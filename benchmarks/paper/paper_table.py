@@ -9,6 +9,7 @@ tools/plot.py, which makes the snapshots at those peaks), the period read from
 them (the peaks of |x| alternate in sign, so one period spans two peak
 intervals: T = 2 (t_5 - t_1) / 4, the paper's way: 0.16 .. 1.30 s gives 0.57 s),
 and the extremes of the wall water levels. Only the series present are used.
+Reading a run that is still going needs HDF5_USE_FILE_LOCKING=FALSE.
 """
 
 import argparse
@@ -18,6 +19,7 @@ import sys
 
 import h5py
 import numpy as np
+import yaml
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from plot import local_maxima, text  # noqa: E402  (one peak rule for figures and tables)
@@ -38,37 +40,47 @@ def refine_peak(t, y, k):
     return float(t[k] + s * h), float(y1 - 0.25 * (y0 - y2) * s)
 
 
-def analyse(path):
+def analyse(path, until=None):
     h5 = path if path.endswith(".h5") else os.path.join(path, "run.h5")
     row = {"run": os.path.basename(os.path.dirname(os.path.abspath(h5)))}
     with h5py.File(h5, "r") as f:
         meta = f["/meta"].attrs
         row["status"] = text(meta.get("status", "unknown")).split(":")[0]
+        scene = yaml.safe_load(text(meta["scene"])) if "scene" in meta else {}
+        fluid = scene.get("fluid") or {}
+        if fluid:
+            row["dx_m"] = float(fluid.get("dx", float("nan")))
+            row["alpha"] = float((fluid.get("viscosity") or {}).get("alpha", float("nan")))
+        if "fluid_sound_speed" in f["/meta"]:
+            row["c0_m_s"] = float(f["/meta/fluid_sound_speed"][()])
         row["wall_s"] = float(meta["wall_time_s"]) if "wall_time_s" in meta else float("nan")
         ts = f["/timeseries"]
         t = ts["time"][:]
+        n = len(t) if until is None else int(np.searchsorted(t, until, side="right"))
+        t = t[:n]
         row["t_end"] = float(t[-1]) if len(t) else float("nan")
         if "n_steps" in f["/meta"]:
             row["n_steps"] = int(f["/meta/n_steps"][()])
         if "tip_displacement_x" in ts:
-            x = ts["tip_displacement_x"][:]
+            x = ts["tip_displacement_x"][:n]
             k = int(np.argmax(np.abs(x)))
             tk, ak = refine_peak(t, np.abs(x), k)
             row["peak_tip_x_m"] = ak
             row["peak_tip_x_time_s"] = tk
             peaks = local_maxima(t, np.abs(x), N_PEAKS)
             refined = [refine_peak(t, np.abs(x), int(np.searchsorted(t, p))) for p in peaks]
-            for i, (tp, _) in enumerate(refined):
+            for i, (tp, ap) in enumerate(refined):
                 row[f"peak{i + 1}_time_s"] = tp
+                row[f"peak{i + 1}_abs_m"] = ap
             if len(refined) >= 2:
                 row["period_s"] = 2.0 * (refined[-1][0] - refined[0][0]) / (len(refined) - 1)
         if "tip_displacement_y" in ts:
-            y = ts["tip_displacement_y"][:]
+            y = ts["tip_displacement_y"][:n]
             row["min_tip_y_m"] = float(np.min(y))
         for side in ("left", "right"):
             name = f"water_level_{side}"
             if name in ts:
-                w = ts[name][:]
+                w = ts[name][:n]
                 row[f"{name}_max_m"] = float(np.max(w))
                 row[f"{name}_max_time_s"] = float(t[int(np.argmax(w))])
                 row[f"{name}_min_m"] = float(np.min(w))
@@ -78,9 +90,11 @@ def analyse(path):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+", help="run folders or run.h5 files")
+    ap.add_argument("--until", type=float, help="use only the rows up to this time (s): compare runs of different length")
     ap.add_argument("--csv", help="also write the rows to this CSV file")
+    ap.add_argument("--convergence-plot", help="PNG: peak |tip x| and first peak time against dx, with wall times")
     args = ap.parse_args(argv)
-    rows = [analyse(p) for p in args.runs]
+    rows = [analyse(p, args.until) for p in args.runs]
     keys = []
     for r in rows:
         keys += [k for k in r if k not in keys]
@@ -96,7 +110,32 @@ def main(argv=None):
             w.writeheader()
             for r in rows:
                 w.writerow(r)
+    if args.convergence_plot:
+        plot_convergence([r for r in rows if "dx_m" in r and "peak_tip_x_m" in r], args.convergence_plot)
     return 0
+
+
+def plot_convergence(rows, png):
+    """Peak |tip x| and first peak time against dx; each point labelled with its wall time."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = sorted(rows, key=lambda r: r["dx_m"])
+    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.4))
+    for ax, key, label in ((axes[0], "peak_tip_x_m", "peak |tip x| (mm)"),
+                           (axes[1], "peak1_time_s", "first peak time (s)")):
+        pts = [(1e3 * r["dx_m"], r[key] * (1e3 if key.endswith("_m") else 1.0), r) for r in rows if key in r]
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-")
+        for x, y, r in pts:
+            wall = f"{r['wall_s'] / 60:.0f} min" if np.isfinite(r["wall_s"]) else "unfinished"
+            ax.annotate(wall, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        ax.set_xlabel("dx (mm)")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    fig.suptitle("pulse_c1_wet against particle spacing (labels: wall time)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
 
 
 if __name__ == "__main__":
