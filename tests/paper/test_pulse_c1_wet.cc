@@ -1,0 +1,149 @@
+// Validation: the paper's experiment (Demir 2020, section 3.1, pulse C1 on the
+// submerged rubber plate), run coarse through the seiche command.
+//
+// One run of configs/paper/pulse_c1_wet.yaml at dx = 3 mm for 1 s (about 3 300
+// particles instead of 13 200 at the paper's 1.5 mm; the coarse lattice is the
+// price of the CI budget, docs/reproduction.md gives its error), then
+//  1. regression: the tip history against reference/pulse_c1_wet_dx3mm_1s.csv,
+//     written by an earlier run of the same scene (the file's header names the
+//     command that regenerates it);
+//  2. convergence: the coarse run's peak |tip x| against the full-resolution
+//     (dx = 1.5 mm) result, within the coarse-grid error that the
+//     dx = 3 / 2 / 1.5 mm table of docs/reproduction.md measured.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../app/cli_harness.h"
+
+using namespace seiche_test;
+
+namespace {
+
+// --- numbers measured for docs/reproduction.md (see the commands there) ---
+// Regression tolerance on the tip history, relative to the reference's peak
+// |tip x|. Runs of one binary are bit-identical with 1 and 2 threads and with
+// any end time (measured, docs/reproduction.md); 1 % leaves room for another
+// compiler's round-off while a change of method or parameters (dx 3 -> 2 mm
+// moves the first peak by 3 %, alpha 1 -> 0.1 by more) fails.
+constexpr double kRegressionTol = 0.01;
+// The largest |tip x| up to kCompareUntil (the pulse's first peak, 0.16 s) at
+// the paper's dx = 1.5 mm, and the tolerance for the 3 mm run: the table of
+// docs/reproduction.md gives 11.48 mm (3 mm), 11.13 mm (2 mm), 11.17 mm
+// (1.5 mm), i.e. a coarse-grid error of 0.32 mm; the tolerance is 1.5 times that.
+constexpr double kCompareUntil = 0.3;          // s
+constexpr double kFullResolutionPeak = 0.011166;  // m
+constexpr double kCoarsePeakTol = 0.0005;      // m
+
+struct Series {
+  std::vector<double> t, x, y;
+};
+
+std::vector<double> read_dataset(hid_t file, const std::string& name) {
+  std::vector<double> v;
+  const hid_t set = H5Dopen2(file, ("/timeseries/" + name).c_str(), H5P_DEFAULT);
+  if (set < 0) return v;
+  const hid_t space = H5Dget_space(set);
+  v.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  if (!v.empty()) H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(space);
+  H5Dclose(set);
+  return v;
+}
+
+Series read_run(const std::string& h5) {
+  Series s;
+  const hid_t f = H5Fopen(h5.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return s;
+  s.t = read_dataset(f, "time");
+  s.x = read_dataset(f, "tip_displacement_x");
+  s.y = read_dataset(f, "tip_displacement_y");
+  H5Fclose(f);
+  return s;
+}
+
+// Rows "time,tip_x,tip_y"; '#' lines are comments.
+Series read_reference(const std::string& path) {
+  Series s;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream row(line);
+    double t, x, y;
+    if (row >> t >> x >> y) {
+      s.t.push_back(t);
+      s.x.push_back(x);
+      s.y.push_back(y);
+    }
+  }
+  return s;
+}
+
+double interpolate(const std::vector<double>& t, const std::vector<double>& v, double at) {
+  const auto it = std::lower_bound(t.begin(), t.end(), at);
+  if (it == t.begin()) return v.front();
+  if (it == t.end()) return v.back();
+  const std::size_t k = static_cast<std::size_t>(it - t.begin());
+  const double w = (at - t[k - 1]) / (t[k] - t[k - 1]);
+  return (1.0 - w) * v[k - 1] + w * v[k];
+}
+
+double peak_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double a : v) m = std::max(m, std::abs(a));
+  return m;
+}
+
+}  // namespace
+
+// One test, one run: ctest starts every TEST in its own process, so three
+// tests sharing a fixture would run the 1 s simulation three times.
+TEST(PaperPulseC1Wet, CoarseRunMatchesReferenceAndFullResolutionPeak) {
+  const auto dir = scratch("paper_pulse_c1_wet");
+  const auto out = dir / "out";
+  // The command of docs/reproduction.md, "The validation test".
+  const Result r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/paper/pulse_c1_wet.yaml --output '" + out.string() +
+                                  "' --set fluid.dx=0.003 --set time.end=1.0 --set fluid.threads=1"
+                                  " --set output.snapshot_interval=0 --quiet",
+                              dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Series run = read_run((out / "run.h5").string());
+  std::filesystem::remove_all(dir);
+  ASSERT_GT(run.t.size(), 100u);
+  EXPECT_NEAR(run.t.back(), 1.0, 1e-9);
+  ASSERT_EQ(run.x.size(), run.t.size());
+  ASSERT_EQ(run.y.size(), run.t.size());
+
+  {
+    SCOPED_TRACE("regression against the stored reference");
+    const Series ref = read_reference(SEICHE_SOURCE_DIR "/tests/paper/reference/pulse_c1_wet_dx3mm_1s.csv");
+    ASSERT_GT(ref.t.size(), 50u) << "reference file missing or empty";
+    const double scale = peak_abs(ref.x);
+    ASSERT_GT(scale, 1e-3) << "the reference plate barely moved: wrong reference";
+    double worst = 0.0, worst_t = 0.0;
+    for (std::size_t k = 0; k < ref.t.size(); ++k) {
+      const double dx = std::abs(interpolate(run.t, run.x, ref.t[k]) - ref.x[k]);
+      const double dy = std::abs(interpolate(run.t, run.y, ref.t[k]) - ref.y[k]);
+      if (std::max(dx, dy) > worst) worst = std::max(dx, dy), worst_t = ref.t[k];
+    }
+    EXPECT_LE(worst, kRegressionTol * scale)
+        << "largest difference " << worst << " m at t = " << worst_t << " s (reference peak " << scale << " m)";
+  }
+  {
+    SCOPED_TRACE("first peak against the full-resolution run");
+    double peak = 0.0;
+    for (std::size_t k = 0; k < run.t.size() && run.t[k] <= kCompareUntil; ++k)
+      peak = std::max(peak, std::abs(run.x[k]));
+    EXPECT_NEAR(peak, kFullResolutionPeak, kCoarsePeakTol)
+        << "dx = 3 mm: largest |tip x| up to " << kCompareUntil << " s is " << peak << " m; dx = 1.5 mm gives "
+        << kFullResolutionPeak << " m";
+  }
+}
