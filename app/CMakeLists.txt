@@ -6,3 +6,5 @@ target_link_libraries(seiche_app PUBLIC seiche_solid seiche_fluid seiche_coupler
 target_compile_definitions(seiche_app PRIVATE SEICHE_DEALII_VERSION="${DEAL_II_PACKAGE_VERSION}")
 add_executable(seiche src/main.cc)
 target_link_libraries(seiche PRIVATE seiche_app)
+# `seiche plot` finds tools/plot.py beside the build, or in this source tree.
+target_compile_definitions(seiche PRIVATE SEICHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

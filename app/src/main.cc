@@ -75,10 +75,11 @@ int plot(const Args& a) {
   if (a.files.empty()) throw seiche::InputError("plot: give one or more run.h5 files");
   namespace fs = std::filesystem;
   const fs::path exe = fs::canonical("/proc/self/exe");
-  std::vector<fs::path> candidates = {exe.parent_path() / "../../tools/plot.py", exe.parent_path() / "../share/seiche/plot.py"};
+  std::vector<fs::path> candidates = {exe.parent_path() / "../../tools/plot.py",
+                                      fs::path(SEICHE_SOURCE_DIR) / "tools/plot.py"};
   std::string script;
   for (const auto& c : candidates)
-    if (fs::exists(c)) script = fs::canonical(c).string();
+    if (script.empty() && fs::exists(c)) script = fs::canonical(c).string();
   if (script.empty()) throw seiche::RunError("plot: cannot find tools/plot.py next to the seiche build");
   std::string cmd = "/usr/bin/python3 '" + script + "'";
   for (const auto& f : a.files) cmd += " '" + f + "'";
