@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "seiche/core/errors.h"
+#include "seiche/core/format.h"
 
 namespace seiche {
 
@@ -113,13 +114,6 @@ bool parse_int(const std::string& text, long& value) {
   char* end = nullptr;
   value = std::strtol(text.c_str(), &end, 10);
   return end && *end == '\0';
-}
-
-std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
 }
 
 }  // namespace

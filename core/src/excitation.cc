@@ -18,6 +18,7 @@
 #include "seiche/core/analysis.h"
 #include "seiche/core/config.h"
 #include "seiche/core/errors.h"
+#include "seiche/core/format.h"
 
 namespace seiche {
 
@@ -25,11 +26,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-std::string fmt(double v, int digits = 4) {
-  std::ostringstream os;
-  os << std::setprecision(digits) << v;
-  return os.str();
-}
+std::string fmt(double v, int digits = 4) { return format_number(v, digits); }
 
 // Strict number parse: the whole token must be a finite number.
 bool parse_token(const std::string& token, double& value) {

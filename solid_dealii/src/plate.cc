@@ -13,6 +13,7 @@
 #include "seiche/core/analysis.h"
 #include "plate_impl.h"
 #include "seiche/core/errors.h"
+#include "seiche/core/format.h"
 
 namespace seiche::solid {
 
@@ -20,11 +21,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string fmt(double v, int prec = 6) {
-  std::ostringstream os;
-  os << std::setprecision(prec) << v;
-  return os.str();
-}
+std::string fmt(double v, int prec = 6) { return format_number(v, prec); }
 
 // Voigt pairs (11, 22, 12) of the 2D tensors.
 constexpr int kVi[3] = {0, 1, 0};

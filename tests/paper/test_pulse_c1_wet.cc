@@ -21,6 +21,9 @@
 #include <vector>
 
 #include "../app/cli_harness.h"
+#include "seiche/core/analysis.h"
+
+using seiche::analysis::interpolate;
 
 using namespace seiche_test;
 
@@ -85,15 +88,6 @@ Series read_reference(const std::string& path) {
     }
   }
   return s;
-}
-
-double interpolate(const std::vector<double>& t, const std::vector<double>& v, double at) {
-  const auto it = std::lower_bound(t.begin(), t.end(), at);
-  if (it == t.begin()) return v.front();
-  if (it == t.end()) return v.back();
-  const std::size_t k = static_cast<std::size_t>(it - t.begin());
-  const double w = (at - t[k - 1]) / (t[k] - t[k - 1]);
-  return (1.0 - w) * v[k - 1] + w * v[k];
 }
 
 double peak_abs(const std::vector<double>& v) {
