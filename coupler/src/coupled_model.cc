@@ -69,15 +69,46 @@ CoupledModel::CoupledModel(FluidPart fluid, std::vector<StructurePart> structure
     thickness_.push_back(boundary_thickness(*p.structure));
   }
   loads_.assign(structures_.size(), {});
+  pressure_loads_.assign(structures_.size(), {});
   report_.force.assign(structures_.size(), Vec2::Zero());
+  report_.pressure_force.assign(structures_.size(), Vec2::Zero());
   set_barriers();
 }
 
 void CoupledModel::set_barriers() {
   std::vector<Barrier> barriers;
-  for (const Structure* s : structure_ptrs_)
-    for (const auto& e : s->boundary_edges()) barriers.push_back({s->position(e.a), s->position(e.b)});
+  barrier_owner_.clear();
+  for (std::size_t k = 0; k < structure_ptrs_.size(); ++k) {
+    const Structure* s = structure_ptrs_[k];
+    for (const auto& e : s->boundary_edges()) {
+      barriers.push_back({s->position(e.a), s->position(e.b), s->velocity(e.a), s->velocity(e.b),
+                          static_cast<int>(k)});
+      barrier_owner_.push_back({static_cast<int>(k), e.a, e.b});
+    }
+  }
   fluid_.particles->set_barriers(barriers);
+}
+
+void CoupledModel::collect_pressure_loads() {
+  const auto& bl = fluid_.particles->barrier_loads();
+  for (auto& l : pressure_loads_) l.clear();
+  report_.pressure_force.assign(structures_.size(), Vec2::Zero());
+  if (bl.empty()) return;
+  SEICHE_CHECK(bl.size() == barrier_owner_.size(), "barrier_loads() must give one load per barrier");
+  for (std::size_t q = 0; q < bl.size(); ++q) {
+    const BarrierOwner& o = barrier_owner_[q];
+    auto& list = pressure_loads_[o.structure];
+    list.push_back({o.node_a, bl[q].fa});
+    list.push_back({o.node_b, bl[q].fb});
+    report_.pressure_force[o.structure] += bl[q].fa + bl[q].fb;
+  }
+}
+
+std::vector<NodalLoad> CoupledModel::with_pressure(std::size_t k, const std::vector<NodalLoad>& contact) const {
+  if (pressure_loads_[k].empty()) return contact;
+  std::vector<NodalLoad> all = pressure_loads_[k];
+  all.insert(all.end(), contact.begin(), contact.end());
+  return all;
 }
 
 double CoupledModel::coupler_dt_limit() const {
@@ -156,7 +187,7 @@ double CoupledModel::solve_blocks(double t, double dt, const std::vector<double>
     for (std::size_t n = 0; n < before.size(); ++n) before[n] = s.position(static_cast<int>(n));
     {
       ScopedTimer timer(timing_.structure);
-      s.solve_step(t, dt, sol.loads);
+      s.solve_step(t, dt, with_pressure(k, sol.loads));
     }
     for (std::size_t n = 0; n < before.size(); ++n)
       moved = std::max(moved, (s.position(static_cast<int>(n)) - before[n]).norm());
@@ -199,10 +230,13 @@ void CoupledModel::step(double t, double dt) {
     ScopedTimer timer(timing_.fluid);
     fluid.begin_step(t, dt);
   }
+  // The water's wall-image loads of the last force pass (at t), held over the step.
+  collect_pressure_loads();
+  const std::vector<Vec2> pressure_force = report_.pressure_force;
   {
     ScopedTimer timer(timing_.structure);
     for (std::size_t k = 0; k < structures_.size(); ++k)
-      structures_[k].structure->solve_step(t, dt, loads_[k]);
+      structures_[k].structure->solve_step(t, dt, with_pressure(k, loads_[k]));
   }
   const auto t_other = std::chrono::steady_clock::now();
   const double t_parts = timing_.structure + timing_.block + timing_.detection;
@@ -214,6 +248,7 @@ void CoupledModel::step(double t, double dt) {
   }
   report_ = CouplingStepReport{};
   report_.force.assign(structures_.size(), Vec2::Zero());
+  report_.pressure_force = pressure_force;
   report_.n_invaders = static_cast<int>(contacts_.size());
   for (const Contact& c : contacts_) report_.max_overlap = std::max(report_.max_overlap, c.depth);
 
@@ -279,6 +314,8 @@ void CoupledModel::step(double t, double dt) {
       const Structure& s = *structure_ptrs_[k];
       for (const NodalLoad& l : loads_[k])
         energy_.work_contact_structures += l.force.dot(s.position(l.node) - s.position_old(l.node));
+      for (const NodalLoad& l : pressure_loads_[k])
+        energy_.work_pressure_structures += l.force.dot(s.position(l.node) - s.position_old(l.node));
     }
   }
 
@@ -316,6 +353,8 @@ void CoupledModel::record(TimeSeriesSink& out) const {
     const std::string suffix = (k == 0) ? "" : "_" + structure_ptrs_[k]->name();
     out.put("contact_force_x" + suffix, "N/m", report_.force[k].x());
     out.put("contact_force_y" + suffix, "N/m", report_.force[k].y());
+    out.put("pressure_force_x" + suffix, "N/m", report_.pressure_force[k].x());
+    out.put("pressure_force_y" + suffix, "N/m", report_.pressure_force[k].y());
   }
   if (params_.energy_budget) {
     out.put("kinetic_energy_fluid", "J/m", kinetic_energy_fluid());
@@ -323,6 +362,7 @@ void CoupledModel::record(TimeSeriesSink& out) const {
     out.put("work_table_fluid", "J/m", energy_.work_table_fluid);
     out.put("work_contact_fluid", "J/m", energy_.work_contact_fluid);
     out.put("work_contact_structures", "J/m", energy_.work_contact_structures);
+    out.put("work_pressure_structures", "J/m", energy_.work_pressure_structures);
     // The contact removes the normal relative velocity of an invader: it is
     // inelastic and this is what it dissipates.
     out.put("contact_dissipation", "J/m",

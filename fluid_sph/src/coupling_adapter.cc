@@ -1,4 +1,6 @@
-// The coupler's side of FluidModel: barriers that no kernel pair may cross.
+// The coupler's side of FluidModel: barriers that no kernel pair may cross,
+// and (structure_boundary: mirror) the walls whose image particles the
+// neighbour search adds (fluid_model.cc, add_structure_images).
 // (Stepping hooks begin_step / correct / add_force / end_step live in
 // fluid_model.cc next to the integrator they are part of.)
 #include <algorithm>
@@ -29,7 +31,7 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
     for (int i = 0; i < nxm; ++i)
       for (int j = 0; j < nym; ++j) {
         auto map = [&](const Vec2& p) { return Vec2(ox[i] + sx[i] * p.x(), oy[j] + sy[j] * p.y()); };
-        barriers_.push_back({map(b.a), map(b.b)});
+        barriers_.push_back({map(b.a), map(b.b), b.va, b.vb, b.structure});
       }
   }
 
@@ -37,21 +39,35 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
   // (CSR). Only particles in cells with a non-empty list pay for the pair
   // test; the bounding box is conservative, the exact test is per pair.
   const int nx = grid_.nx(), ny = grid_.ny(), nc = grid_.n_cells();
-  std::vector<int> count(static_cast<std::size_t>(nc) + 1, 0);
-  auto for_block_cells = [&](const seiche::coupling::Barrier& b, auto&& f) {
-    const int x0 = std::max(0, grid_.cell_x(std::min(b.a.x(), b.b.x())) - 1);
-    const int x1 = std::min(nx - 1, grid_.cell_x(std::max(b.a.x(), b.b.x())) + 1);
-    const int y0 = std::max(0, grid_.cell_y(std::min(b.a.y(), b.b.y())) - 1);
-    const int y1 = std::min(ny - 1, grid_.cell_y(std::max(b.a.y(), b.b.y())) + 1);
-    for (int cy = y0; cy <= y1; ++cy)
-      for (int cx = x0; cx <= x1; ++cx) f(cy * nx + cx);
+  auto build_csr = [&](const std::vector<seiche::coupling::Barrier>& list, std::vector<int>& start,
+                       std::vector<int>& entries) {
+    auto for_block_cells = [&](const seiche::coupling::Barrier& b, auto&& f) {
+      const int x0 = std::max(0, grid_.cell_x(std::min(b.a.x(), b.b.x())) - 1);
+      const int x1 = std::min(nx - 1, grid_.cell_x(std::max(b.a.x(), b.b.x())) + 1);
+      const int y0 = std::max(0, grid_.cell_y(std::min(b.a.y(), b.b.y())) - 1);
+      const int y1 = std::min(ny - 1, grid_.cell_y(std::max(b.a.y(), b.b.y())) + 1);
+      for (int cy = y0; cy <= y1; ++cy)
+        for (int cx = x0; cx <= x1; ++cx) f(cy * nx + cx);
+    };
+    std::vector<int> count(static_cast<std::size_t>(nc) + 1, 0);
+    for (const auto& b : list) for_block_cells(b, [&](int c) { ++count[c + 1]; });
+    for (int c = 0; c < nc; ++c) count[c + 1] += count[c];
+    start = count;
+    entries.assign(static_cast<std::size_t>(count[nc]), 0);
+    for (std::size_t k = 0; k < list.size(); ++k)
+      for_block_cells(list[k], [&](int c) { entries[count[c]++] = static_cast<int>(k); });
   };
-  for (const auto& b : barriers_) for_block_cells(b, [&](int c) { ++count[c + 1]; });
-  for (int c = 0; c < nc; ++c) count[c + 1] += count[c];
-  block_barrier_start_ = count;
-  block_barrier_list_.assign(static_cast<std::size_t>(count[nc]), 0);
-  for (std::size_t k = 0; k < barriers_.size(); ++k)
-    for_block_cells(barriers_[k], [&](int c) { block_barrier_list_[count[c]++] = static_cast<int>(k); });
+  build_csr(barriers_, block_barrier_start_, block_barrier_list_);
+  if (params_.structure_boundary == FluidParams::StructureBoundary::mirror) {
+    walls_ = barriers;
+    build_csr(walls_, block_wall_start_, block_wall_list_);
+    wall_loads_.assign(walls_.size(), {});
+  } else {
+    walls_.clear();
+    block_wall_start_.assign(static_cast<std::size_t>(nc) + 1, 0);
+    block_wall_list_.clear();
+    wall_loads_.clear();
+  }
   any_barrier_ = !barriers_.empty();
   // Barriers act from the next force pass; before the first step that pass
   // is the initial one, which is redone so the first kick respects them too.

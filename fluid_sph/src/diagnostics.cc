@@ -148,7 +148,7 @@ std::vector<int> FluidModel::interacting_partners(std::size_t i) const {
     const double dx = xi - s_x_[k], dy = yi - s_y_[k];
     if (dx * dx + dy * dy >= sup2) return;
     if (s_real_[k] && static_cast<std::size_t>(s_src_[k]) == i) return;
-    if (check && pair_barred(xi, yi, s_x_[k], s_y_[k], cell)) return;
+    if ((check || s_kind_[k]) && !pair_allowed(xi, yi, cell, k)) return;
     out.push_back(s_src_[k]);
   });
   return out;

@@ -188,6 +188,9 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     all_rho_[i] = rho_for_pressure[i];
     all_src_[i] = static_cast<int>(i);
   }
+  all_kind_.assign(n, 0);
+  all_wall_.assign(n, -1);
+  all_eta_.assign(n, 0.0);
   // Free-slip walls: a particle within the support of a wall gets a mirror
   // image across it with the normal velocity reversed, tangential kept, same
   // mass; near a corner also the image across both walls. The image's
@@ -199,8 +202,97 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   const bool hydrostatic_images = params_.wall_pressure == FluidParams::WallPressure::hydrostatic;
   const Vec2 body = body_(t);
   const double p_floor = -0.5 * eos_.stiffness();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = pos_[i].x(), y = pos_[i].y();
+  auto continued_density = [&](double rho, const Vec2& from, const Vec2& to) {
+    const double p = eos_.pressure(rho) + rho * body.dot(to - from);
+    return eos_.density(std::max(p, p_floor));
+  };
+  // Structure images (structure_boundary: mirror): a particle within the
+  // support of a structure, on the outer side of its nearest boundary edge,
+  // gets an image across that edge's line, with the velocity relative to the
+  // edge reflected (free slip on a moving wall) and the pressure continued
+  // with the body force like the tank walls. One image per structure.
+  struct Seed {
+    Vec2 x, v;
+    double rho;
+    int src, wall;
+    double eta;
+  };
+  std::vector<Seed> seeds;
+  if (!walls_.empty()) {
+    const double ext = 0.5 * params_.dx;  // a face's images reach this far past its end
+    struct Best {
+      int structure, wall;
+      double s, eta;
+    };
+    std::vector<Best> best;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2& p = pos_[i];
+      const int cell = grid_.cell_y(p.y()) * grid_.nx() + grid_.cell_x(p.x());
+      if (block_wall_start_[cell] == block_wall_start_[cell + 1]) continue;
+      best.clear();
+      for (int q = block_wall_start_[cell]; q < block_wall_start_[cell + 1]; ++q) {
+        const int w = block_wall_list_[q];
+        const auto& bar = walls_[w];
+        const Vec2 e = bar.b - bar.a;
+        const double len2 = e.squaredNorm();
+        if (len2 == 0.0) continue;
+        const double len = std::sqrt(len2);
+        const Vec2 nrm(e.y() / len, -e.x() / len);  // outward: counter-clockwise outline
+        const double dist = (p - bar.a).dot(nrm);
+        if (dist <= 0.0 || dist >= sup) continue;
+        const double eta = (p - bar.a).dot(e) / len2;
+        if (eta < -ext / len || eta > 1.0 + ext / len) continue;
+        auto it = std::find_if(best.begin(), best.end(), [&](const Best& b) { return b.structure == bar.structure; });
+        if (it == best.end()) {
+          best.push_back({bar.structure, w, dist, eta});
+        } else if (dist < it->s) {
+          *it = {bar.structure, w, dist, eta};
+        }
+      }
+      for (const Best& b : best) {
+        const auto& bar = walls_[b.wall];
+        const Vec2 e = bar.b - bar.a;
+        const Vec2 nrm = Vec2(e.y(), -e.x()).normalized();
+        const double eta = std::clamp(b.eta, 0.0, 1.0);
+        const Vec2 vw = (1.0 - eta) * bar.va + eta * bar.vb;
+        Seed sd;
+        sd.x = p - 2.0 * b.s * nrm;
+        if (!tank_.contains(sd.x)) continue;  // a structure next to a tank wall: its images would fold back
+        sd.v = vel_[i] - 2.0 * (vel_[i] - vw).dot(nrm) * nrm;
+        sd.rho = hydrostatic_images ? continued_density(rho_for_pressure[i], p, sd.x) : rho_for_pressure[i];
+        sd.src = static_cast<int>(i);
+        sd.wall = b.wall;
+        sd.eta = eta;
+        seeds.push_back(sd);
+      }
+    }
+  }
+  n_structure_images_ = 0;
+  auto push = [&](double x, double y, double vx, double vy, double rho, int src, char kind, int wall, double eta) {
+    all_x_.push_back(x);
+    all_y_.push_back(y);
+    all_vx_.push_back(vx);
+    all_vy_.push_back(vy);
+    all_rho_.push_back(rho);
+    all_src_.push_back(src);
+    all_kind_.push_back(kind);
+    all_wall_.push_back(wall);
+    all_eta_.push_back(eta);
+    if (kind) ++n_structure_images_;
+  };
+  // Tank images of the particles (kind 0) and of the structure images (kind 1).
+  for (std::size_t q = 0; q < n + seeds.size(); ++q) {
+    const bool seed = q >= n;
+    const Seed* sd = seed ? &seeds[q - n] : nullptr;
+    const Vec2 p0 = seed ? sd->x : pos_[q];
+    const Vec2 v0 = seed ? sd->v : vel_[q];
+    const double rho0 = seed ? sd->rho : rho_for_pressure[q];
+    const int src = seed ? sd->src : static_cast<int>(q);
+    const char kind = seed ? 1 : 0;
+    const int wall = seed ? sd->wall : -1;
+    const double eta = seed ? sd->eta : 0.0;
+    if (seed) push(p0.x(), p0.y(), v0.x(), v0.y(), rho0, src, kind, wall, eta);
+    const double x = p0.x(), y = p0.y();
     double mx[3], my[3];
     double sx[3], sy[3];
     int nxm = 0, nym = 0;
@@ -213,17 +305,9 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     for (int a = 0; a < nxm; ++a) {
       for (int b = 0; b < nym; ++b) {
         if (a == 0 && b == 0) continue;
-        all_x_.push_back(mx[a]);
-        all_y_.push_back(my[b]);
-        all_vx_.push_back(sx[a] * vel_[i].x());
-        all_vy_.push_back(sy[b] * vel_[i].y());
-        double rho_g = rho_for_pressure[i];
-        if (hydrostatic_images) {
-          const double p_g = eos_.pressure(rho_g) + rho_g * (body.x() * (mx[a] - x) + body.y() * (my[b] - y));
-          rho_g = eos_.density(std::max(p_g, p_floor));
-        }
-        all_rho_.push_back(rho_g);
-        all_src_.push_back(static_cast<int>(i));
+        const double rho_g =
+            hydrostatic_images ? continued_density(rho0, p0, Vec2(mx[a], my[b])) : rho0;
+        push(mx[a], my[b], sx[a] * v0.x(), sy[b] * v0.y(), rho_g, src, kind, wall, eta);
       }
     }
   }
@@ -240,6 +324,9 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   s_c_.resize(n_all_);
   s_src_.resize(n_all_);
   s_real_.resize(n_all_);
+  s_kind_.resize(n_all_);
+  s_wall_.resize(n_all_);
+  s_eta_.resize(n_all_);
   const std::vector<int>& order = grid_.order();
   const long n_all = static_cast<long>(n_all_);
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
@@ -257,6 +344,9 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     s_c_[k] = eos_.sound_speed(rho);
     s_src_[k] = src;
     s_real_[k] = static_cast<std::size_t>(a) < n ? 1 : 0;
+    s_kind_[k] = all_kind_[a];
+    s_wall_[k] = all_wall_[a];
+    s_eta_[k] = all_eta_[a];
   }
   t_search_ += seconds_since(t0);
 }
@@ -267,6 +357,12 @@ bool FluidModel::pair_barred(double xi, double yi, double xj, double yj, int cel
     if (segments_cross(xi, yi, xj, yj, bar.a, bar.b)) return true;
   }
   return false;
+}
+
+bool FluidModel::pair_allowed(double xi, double yi, int cell, int k) const {
+  if (s_kind_[k] == 0) return !pair_barred(xi, yi, s_x_[k], s_y_[k], cell);
+  const Vec2& src = pos_[s_src_[k]];
+  return !pair_barred(xi, yi, src.x(), src.y(), cell) && pair_barred(xi, yi, s_x_[k], s_y_[k], cell);
 }
 
 // The force pass (gather: each particle sums over its neighbours and writes
@@ -296,9 +392,16 @@ void FluidModel::force_loop() {
   const double* sm = s_m_.data();
   const double* sp = s_prho2_.data();
   const double* sc = s_c_.data();
+  const char* skind = s_kind_.data();
+  // Loads on the walls whose images the particles meet, per thread (summed
+  // in thread order afterwards, so the result depends on the thread count only).
+  const std::size_t n_walls = wall_loads_.size();
+  const bool wall_images = kBarriers && n_walls > 0;
+  if (wall_images) wall_buffer_.assign(2 * n_walls * static_cast<std::size_t>(n_threads_), Vec2::Zero());
 
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
   for (long i = 0; i < n; ++i) {
+    Vec2* my_walls = wall_images ? wall_buffer_.data() + 2 * n_walls * omp_get_thread_num() : nullptr;
     const int cell = cell_of[i];
     const int cx = cell % nx, cy = cell / nx;
     const double xi = all_x_[i], yi = all_y_[i];
@@ -316,8 +419,10 @@ void FluidModel::force_loop() {
         const double dx = xi - sx[k], dy = yi - sy[k];
         const double r2 = dx * dx + dy * dy;
         if (r2 >= sup2) continue;
+        bool image = false;
         if constexpr (kBarriers) {
-          if (check && pair_barred(xi, yi, sx[k], sy[k], cell)) continue;
+          image = skind[k] != 0;
+          if ((check || image) && !pair_allowed(xi, yi, cell, k)) continue;
         }
         const double r = std::sqrt(r2);
         const double q = r * K.inv_h;
@@ -344,13 +449,23 @@ void FluidModel::force_loop() {
           }
         }
         const double fp = mj * pij * fr;
-        ax -= fp * dx;
-        ay -= fp * dy;
+        double pax = -fp * dx, pay = -fp * dy;
         if constexpr (kVisc == 1) {
           const double fv = mj * four_nu * fr * r2 * 0.5 * inv_rho_bar / (r2 + eta2);
-          ax += fv * dvx;
-          ay += fv * dvy;
+          pax += fv * dvx;
+          pay += fv * dvy;
           mu_max = std::max(mu_max, h * std::abs(vr) / (r2 + eta2));
+        }
+        ax += pax;
+        ay += pay;
+        if (image && wall_images) {
+          // Equal and opposite on the wall, lumped at the ends of the edge
+          // the image was made across, at the source's foot.
+          const int w = s_wall_[k];
+          const double eta = s_eta_[k];
+          const Vec2 f = -mass_[i] * Vec2(pax, pay);
+          my_walls[2 * w] += (1.0 - eta) * f;
+          my_walls[2 * w + 1] += eta * f;
         }
         if (use_delta) {
           // Density difference minus its hydrostatic part rho0 b . (x_j - x_i) / c0^2
@@ -367,6 +482,14 @@ void FluidModel::force_loop() {
     drho_[i] = drho;
     xsph_[i] = Vec2(eps * xx, eps * xy);
     max_mu_[i] = mu_max;
+  }
+  if (wall_images) {
+    for (auto& l : wall_loads_) l = {};
+    for (int th = 0; th < n_threads_; ++th)
+      for (std::size_t w = 0; w < n_walls; ++w) {
+        wall_loads_[w].fa += wall_buffer_[2 * (n_walls * th + w)];
+        wall_loads_[w].fb += wall_buffer_[2 * (n_walls * th + w) + 1];
+      }
   }
 }
 
@@ -414,7 +537,7 @@ void FluidModel::shepard_filter() {
       const double dx = xi - s_x_[k], dy = yi - s_y_[k];
       const double r2 = dx * dx + dy * dy;
       if (r2 >= sup2) return;
-      if (check && pair_barred(xi, yi, s_x_[k], s_y_[k], cell)) return;
+      if ((check || s_kind_[k]) && !pair_allowed(xi, yi, cell, k)) return;
       const double w = kernel_.value(std::sqrt(r2));
       num += s_m_[k] * w;
       den += s_m_[k] / s_rho_[k] * w;

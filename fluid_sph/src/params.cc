@@ -83,6 +83,9 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
   p.wall_pressure = s.choice("wall_pressure", {"hydrostatic", "mirror"}, "hydrostatic") == "mirror"
                         ? FluidParams::WallPressure::mirror
                         : FluidParams::WallPressure::hydrostatic;
+  p.structure_boundary = s.choice("structure_boundary", {"mirror", "none"}, "mirror") == "none"
+                             ? FluidParams::StructureBoundary::none
+                             : FluidParams::StructureBoundary::mirror;
 
   // Water: a list of rectangles, or {depth: H} for the whole tank floor.
   const ConfigNode water = s.child("water");

@@ -85,6 +85,7 @@ struct CouplingStepReport {
   int active_set_iterations = 0; ///< summed over structures and passes
   int contact_passes = 0;        ///< detection + block passes this step
   std::vector<Vec2> force;       ///< total contact force on each structure (N/m)
+  std::vector<Vec2> pressure_force;  ///< total force of the water's wall images on each structure (N/m)
 };
 
 class CoupledModel final : public Model {
@@ -117,6 +118,7 @@ class CoupledModel final : public Model {
     double work_table_fluid = 0.0;       ///< of the table's inertial force on the water
     double work_contact_fluid = 0.0;     ///< of the contact forces on the water
     double work_contact_structures = 0.0;///< of the contact loads on the structures
+    double work_pressure_structures = 0.0;///< of the water's pressure (wall-image) loads on the structures
   };
   const EnergyBudget& energy() const { return energy_; }
   /// Wall-clock seconds spent since construction, by part of the step.
@@ -148,6 +150,16 @@ class CoupledModel final : public Model {
   ContactDetector detector_;
   std::vector<double> thickness_;
   std::vector<std::vector<NodalLoad>> loads_;  // last contact loads per structure
+  // The water's loads through its wall images (ParticleSystem::barrier_loads),
+  // taken at the start of a step and held over it; which structure and nodes
+  // each barrier of set_barriers() belongs to.
+  std::vector<std::vector<NodalLoad>> pressure_loads_;
+  struct BarrierOwner {
+    int structure, node_a, node_b;
+  };
+  std::vector<BarrierOwner> barrier_owner_;
+  void collect_pressure_loads();
+  std::vector<NodalLoad> with_pressure(std::size_t k, const std::vector<NodalLoad>& contact) const;
   std::vector<Contact> contacts_;
   std::vector<double> lambda_;
   CouplingStepReport report_;

@@ -75,10 +75,24 @@ class Structure {
   virtual void accept_step() = 0;
 };
 
-/// A straight segment (current positions) that fluid pairs must not cross.
+/// A straight segment (current positions) that fluid pairs must not cross:
+/// one boundary edge of a structure, listed counter-clockwise like its edges
+/// (so the fluid side is to the right of a -> b, along the outward normal).
+/// The velocities and the owner let the fluid treat the edge as a moving wall.
 struct Barrier {
   Vec2 a;
   Vec2 b;
+  Vec2 va{0.0, 0.0};  ///< velocity of end a (m/s)
+  Vec2 vb{0.0, 0.0};  ///< velocity of end b (m/s)
+  int structure = 0;  ///< which structure the edge belongs to (edges of one structure form one closed outline)
+};
+
+/// The fluid's pressure and viscous force on one barrier (N/m), lumped at its
+/// two ends: what the kernel interactions with the wall's image particles
+/// push the wall with (equal and opposite to what they do to the water).
+struct BarrierLoad {
+  Vec2 fa{0.0, 0.0};
+  Vec2 fb{0.0, 0.0};
 };
 
 /// The fluid side: fluid_sph's particles, or a scripted particle set in tests.
@@ -101,6 +115,15 @@ class ParticleSystem {
   virtual void add_force(std::size_t i, const Vec2& f) = 0;
   /// Segments that no kernel pair may cross (the structures' boundaries).
   virtual void set_barriers(const std::vector<Barrier>& barriers) = 0;
+  /// The fluid's force on each barrier of the last set_barriers() call, from
+  /// the last force pass (one entry per barrier, or empty when the particle
+  /// system does not treat barriers as walls). The coupler applies it to the
+  /// structures in the next step (explicit, like the weakly-compressible
+  /// pressure it comes from).
+  virtual const std::vector<BarrierLoad>& barrier_loads() const {
+    static const std::vector<BarrierLoad> none;
+    return none;
+  }
   /// Forces at the corrected positions and the final half kick.
   virtual void end_step(double t, double dt) = 0;
   /// Largest dt the fluid allows now (s).

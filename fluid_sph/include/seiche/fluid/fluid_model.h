@@ -69,6 +69,9 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   /// Barriers apply from the next force pass (end_step); set before the first
   /// step they also redo the initial rates.
   void set_barriers(const std::vector<seiche::coupling::Barrier>& barriers) override;
+  /// With `structure_boundary: mirror`, the force of the last force pass on
+  /// each barrier (fluid_sph/src/coupling_adapter.cc); empty otherwise.
+  const std::vector<seiche::coupling::BarrierLoad>& barrier_loads() const override { return wall_loads_; }
   void end_step(double t, double dt) override;
 
   // --- state and diagnostics ---
@@ -85,6 +88,9 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   const std::vector<int>& ids() const { return ids_; }
   std::size_t n_excluded_sites() const { return n_excluded_sites_; }
   std::size_t n_ghosts() const { return n_all_ - pos_.size(); }
+  /// Image particles across structure boundaries in the last neighbour search
+  /// (with their own tank-wall images).
+  std::size_t n_structure_images() const { return n_structure_images_; }
   /// Particles reflected back after overshooting a wall by less than dx (see enforce_walls).
   std::int64_t n_wall_reflections() const { return n_reflections_; }
   StepLimits step_limits() const;
@@ -121,6 +127,10 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   void enforce_walls(double t);
   void check_state(double t) const;
   bool pair_barred(double xi, double yi, double xj, double yj, int cell) const;
+  /// Whether real particle i (at xi, yi, in `cell`) interacts with packed entry k:
+  /// a particle or tank image if no barrier lies between them; a structure
+  /// image if i sees its source and the image lies behind a barrier from i.
+  bool pair_allowed(double xi, double yi, int cell, int k) const;
   [[noreturn]] void fail_particle(std::size_t i, const std::string& what, double t) const;
 
   FluidParams params_;
@@ -149,11 +159,23 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   std::vector<double> s_x_, s_y_, s_vx_, s_vy_, s_rho_, s_m_, s_prho2_, s_c_;
   std::vector<int> s_src_;
   std::vector<char> s_real_;
+  // Structure images: kind 1 (0 = particle or tank image), the barrier they
+  // were mirrored across and the source's foot on it (0..1, for the loads).
+  std::vector<char> all_kind_, s_kind_;
+  std::vector<int> all_wall_, s_wall_;
+  std::vector<double> all_eta_, s_eta_;
+  std::size_t n_structure_images_ = 0;
 
   // Barriers: segments, and per cell the barriers touching its 3 x 3 block (CSR).
   std::vector<seiche::coupling::Barrier> barriers_;
   std::vector<int> block_barrier_start_, block_barrier_list_;
   bool any_barrier_ = false;
+  // The barriers as given (no tank images), per cell those touching its 3 x 3
+  // block (CSR), and the force on each from the last force pass.
+  std::vector<seiche::coupling::Barrier> walls_;
+  std::vector<int> block_wall_start_, block_wall_list_;
+  std::vector<seiche::coupling::BarrierLoad> wall_loads_;
+  std::vector<Vec2> wall_buffer_;  // per thread: 2 loads per wall
 
   double t_search_ = 0.0, t_force_ = 0.0;
   double a_max_ = 0.0, mu_max_ = 0.0;  // of the last force pass

@@ -63,6 +63,15 @@ struct FluidParams {
   /// (the paper), `hydrostatic` = continued with the body force (default).
   enum class WallPressure { hydrostatic, mirror };
   WallPressure wall_pressure = WallPressure::hydrostatic;
+  /// How the particles see a structure's boundary (plates, rigid walls) in
+  /// their kernel sums. `mirror` (default): free-slip image particles across
+  /// the nearest boundary edge, moving with the edge, pressure continued with
+  /// the body force, and their force on the structure handed to the coupler;
+  /// `none`: the structure is only a barrier no pair crosses and acts on the
+  /// water through contact alone (the seed paper's coupling; its truncated
+  /// kernels push the particles onto the faces, docs/coupler.md).
+  enum class StructureBoundary { mirror, none };
+  StructureBoundary structure_boundary = StructureBoundary::mirror;
 };
 
 /// Reads and validates the `fluid:` section (InputError with YAML path and line).
