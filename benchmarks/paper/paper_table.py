@@ -3,7 +3,7 @@
 
     /usr/bin/python3 benchmarks/paper/paper_table.py RUN_DIR_OR_H5 [...] [--csv FILE]
 
-For each run: status, simulated end time, wall time, peak |tip x| and its time,
+For each run: status, simulated end time, wall time (and per step), peak |tip x| and its time,
 the times of the first five peaks of |tip x| (the same prominence rule as
 tools/plot.py, which makes the snapshots at those peaks), the period read from
 them (the peaks of |x| alternate in sign, so one period spans two peak
@@ -61,6 +61,7 @@ def analyse(path, until=None):
         row["t_end"] = float(t[-1]) if len(t) else float("nan")
         if "n_steps" in f["/meta"]:
             row["n_steps"] = int(f["/meta/n_steps"][()])
+            row["wall_ms_per_step"] = 1e3 * row["wall_s"] / max(row["n_steps"], 1)
         if "tip_displacement_x" in ts:
             x = ts["tip_displacement_x"][:n]
             k = int(np.argmax(np.abs(x)))
@@ -115,8 +116,19 @@ def main(argv=None):
     return 0
 
 
+def variant(row):
+    """'' for a run with the scene's alpha (1) and automatic c0 (10 sqrt(g H), about 9.9 m/s), else what differs."""
+    parts = []
+    if np.isfinite(row.get("alpha", 1.0)) and abs(row.get("alpha", 1.0) - 1.0) > 1e-12:
+        parts.append(f"alpha {row['alpha']:g}")
+    if "c0_m_s" in row and abs(row["c0_m_s"] - 9.9045) > 0.05:
+        parts.append(f"c0 {row['c0_m_s']:g} m/s")
+    return ", ".join(parts)
+
+
 def plot_convergence(rows, png):
-    """Peak |tip x| and first peak time against dx; each point labelled with its wall time."""
+    """Peak |tip x| and first peak time against dx (line: the scene's alpha and c0; markers: other
+    alpha or c0); each point labelled with its wall time."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -124,17 +136,24 @@ def plot_convergence(rows, png):
     fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.4))
     for ax, key, label in ((axes[0], "peak_tip_x_m", "peak |tip x| (mm)"),
                            (axes[1], "peak1_time_s", "first peak time (s)")):
-        pts = [(1e3 * r["dx_m"], r[key] * (1e3 if key.endswith("_m") else 1.0), r) for r in rows if key in r]
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-")
-        for x, y, r in pts:
-            wall = f"{r['wall_s'] / 60:.0f} min" if np.isfinite(r["wall_s"]) else "unfinished"
-            ax.annotate(wall, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        groups = {}
+        for r in rows:
+            if key in r:
+                groups.setdefault(variant(r), []).append(r)
+        for name, group in sorted(groups.items()):
+            xs = [1e3 * r["dx_m"] for r in group]
+            ys = [r[key] * (1e3 if key.endswith("_m") else 1.0) for r in group]
+            ax.plot(xs, ys, "o-" if not name else "s", label=name or "alpha 1, c0 9.9 m/s")
+            for x, y, r in zip(xs, ys, group):
+                wall = f"{r['wall_s'] / 60:.1f} min" if np.isfinite(r["wall_s"]) else "unfinished"
+                ax.annotate(wall, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
         ax.set_xlabel("dx (mm)")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    fig.suptitle("pulse_c1_wet against particle spacing (labels: wall time)", fontsize=10)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("pulse_c1_wet against particle spacing, viscosity and sound speed (labels: wall time)", fontsize=10)
     fig.tight_layout()
-    fig.savefig(png, dpi=110)
+    fig.savefig(png, dpi=100)
     plt.close(fig)
 
 
