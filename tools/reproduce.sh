@@ -4,7 +4,7 @@
 # number tables (benchmarks/paper/paper_table.py) that docs/reproduction.md quotes.
 #
 #   tools/reproduce.sh [--build DIR] [--out DIR] [--dx DX] [--only LIST] [--threads N]
-#                      [--convergence] [--no-figures]
+#                      [--convergence] [--no-figures] [--doc-figures DIR]
 #
 #   --build DIR   build folder holding bin/seiche (default: build)
 #   --out DIR     where runs, figures and tables go (default: reproduction)
@@ -17,11 +17,13 @@
 #                 alpha 0.1 and 0.3 and c0 20 and 40 m/s (the 1.5 mm point is
 #                 the pulse_c1_wet run itself); obeys --only like the others
 #   --no-figures  runs and tables only
+#   --doc-figures DIR  also copy the figures docs/reproduction.md shows into DIR
+#                 (e.g. docs/figures/reproduction), as 64-colour PNGs (< 150 kB)
 #
 # Every run writes OUT/<name>/run.h5, OUT/<name>.log (its stderr), OUT/<name>.time
 # (/usr/bin/time -v: wall, CPU, memory) and OUT/<name>.load (uptime before,
 # every 30 s during and after: the machine may be shared). OUT/tables/runs.txt
-# (and .csv) and OUT/tables/timing.txt are made from those files alone, as are
+# (.csv, and .md: the page's columns) and OUT/tables/timing.txt are made from those files alone, as are
 # OUT/figures/*/. A run that fails is reported and the script goes on; the exit
 # code is the number of failed runs. Runs never overlap.
 set -u
@@ -33,6 +35,7 @@ only=""
 threads=""
 convergence=0
 figures=1
+doc_figures=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build="$2"; shift 2 ;;
@@ -42,6 +45,7 @@ while [ $# -gt 0 ]; do
     --threads) threads="$2"; shift 2 ;;
     --convergence) convergence=1; shift ;;
     --no-figures) figures=0; shift ;;
+    --doc-figures) doc_figures="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^set -u/{/^#/s/^# \{0,1\}//p}' "$0"; exit 0 ;;
     *) echo "reproduce.sh: unknown option '$1' (see --help)" >&2; exit 64 ;;
   esac
@@ -112,6 +116,7 @@ runs=()
 for d in "$out"/*/; do [ -f "$d/run.h5" ] && runs+=("$d"); done
 if [ ${#runs[@]} -gt 0 ]; then
   "$py" "$here/benchmarks/paper/paper_table.py" "${runs[@]}" --csv "$out/tables/runs.csv" > "$out/tables/runs.txt"
+  "$py" "$here/benchmarks/paper/paper_table.py" "${runs[@]}" --markdown > "$out/tables/runs.md"
 fi
 {
   printf '%-22s %6s %10s %9s %9s %5s  %s\n' run rc wall_s user_s sys_s cpu load_1min_start/max/end
@@ -134,9 +139,12 @@ fig() {  # fig NAME RUN [RUN2 ...]: figures of one run or an overlay
   for r in "$@"; do [ -f "$out/$r/run.h5" ] || return 0; done
   local files=()
   for r in "$@"; do files+=("$out/$r/run.h5"); done
+  local snaps=auto
+  [ $# -gt 1 ] && snaps=none  # particle snapshots only in the one-run figures
   mkdir -p "$out/figures/$name"
   # tools/plot.py directly: `seiche plot` finds it only from a build folder inside the checkout.
-  "$py" "$here/tools/plot.py" "${files[@]}" --output "$out/figures/$name" --labels "$@" > /dev/null 2>&1 ||
+  "$py" "$here/tools/plot.py" "${files[@]}" --output "$out/figures/$name" --labels "$@" --snapshots "$snaps" \
+    > /dev/null 2>&1 ||
     echo "   plot $name failed"
 }
 for s in pulse_a pulse_b pulse_c1 elcentro; do
@@ -154,6 +162,32 @@ if [ ${#present[@]} -gt 1 ]; then
   mkdir -p "$out/figures/convergence"
   "$py" "$here/benchmarks/paper/paper_table.py" "${present[@]/#/$out/}" \
     --convergence-plot "$out/figures/convergence/convergence.png" > "$out/tables/convergence.txt"
+fi
+if [ -n "$doc_figures" ]; then
+  mkdir -p "$doc_figures"
+  # page name = figure made above; a missing one is skipped
+  "$py" - "$out/figures" "$doc_figures" <<'PY'
+import os, sys
+from PIL import Image
+src, dst = sys.argv[1:3]
+for name, made in [
+    ("dry_pulses_tip", "pulses_dry/compare_tip_displacement"),
+    ("elcentro_dry_tip", "elcentro_dry/tip_displacement"),
+    ("wet_pulses_tip", "pulses_wet/compare_tip_displacement"),
+    ("c1_wet_vs_dry_tip", "pulse_c1_wet_vs_dry/compare_tip_displacement"),
+    ("elcentro_wet_vs_dry_tip", "elcentro_wet_vs_dry/compare_tip_displacement"),
+    ("a_plate_vs_water_levels", "pulse_a_plate_vs_water/compare_water_level"),
+    ("b_plate_vs_water_levels", "pulse_b_plate_vs_water/compare_water_level"),
+    ("c1_plate_vs_water_levels", "pulse_c1_plate_vs_water/compare_water_level"),
+    ("convergence_c1", "convergence/convergence"),
+    ("c1_convergence_tip", "convergence/compare_tip_displacement"),
+]:
+    f = os.path.join(src, made + ".png")
+    if os.path.exists(f):
+        im = Image.open(f).convert("RGB").quantize(colors=64, method=Image.Quantize.MEDIANCUT)
+        im.save(os.path.join(dst, name + ".png"), optimize=True)
+        print(f"   {name}.png <- {made}.png")
+PY
 fi
 echo "tables: $out/tables/, figures: $out/figures/, failed runs: $failed"
 exit "$failed"

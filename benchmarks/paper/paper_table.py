@@ -93,13 +93,17 @@ def main(argv=None):
     ap.add_argument("runs", nargs="+", help="run folders or run.h5 files")
     ap.add_argument("--until", type=float, help="use only the rows up to this time (s): compare runs of different length")
     ap.add_argument("--csv", help="also write the rows to this CSV file")
+    ap.add_argument("--markdown", action="store_true",
+                    help="print one Markdown table (peaks, period, wall time) instead of the list")
     ap.add_argument("--convergence-plot", help="PNG: peak |tip x| and first peak time against dx, with wall times")
     args = ap.parse_args(argv)
     rows = [analyse(p, args.until) for p in args.runs]
     keys = []
     for r in rows:
         keys += [k for k in r if k not in keys]
-    for r in rows:
+    if args.markdown:
+        print_markdown(rows)
+    for r in rows if not args.markdown else []:
         print(r["run"])
         for k in keys[1:]:
             if k in r:
@@ -114,6 +118,20 @@ def main(argv=None):
     if args.convergence_plot:
         plot_convergence([r for r in rows if "dx_m" in r and "peak_tip_x_m" in r], args.convergence_plot)
     return 0
+
+
+def print_markdown(rows):
+    """The columns docs/reproduction.md quotes: mm, s, ms."""
+    def f(r, key, scale=1.0, fmt="{:.3f}"):
+        return fmt.format(r[key] * scale) if key in r and np.isfinite(r[key]) else "-"
+    print("| run | status (reached) | largest abs(tip x) mm | at s | peak times s | first peak mm | period s "
+          "| wall s | steps | ms/step |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        times = ", ".join(f(r, f"peak{i}_time_s") for i in range(1, N_PEAKS + 1) if f"peak{i}_time_s" in r)
+        print(f"| {r['run']} | {r['status']} ({f(r, 't_end', fmt='{:.2f}')} s) | {f(r, 'peak_tip_x_m', 1e3, '{:.2f}')} "
+              f"| {f(r, 'peak_tip_x_time_s')} | {times} | {f(r, 'peak1_abs_m', 1e3, '{:.2f}')} | {f(r, 'period_s')} "
+              f"| {f(r, 'wall_s', fmt='{:.0f}')} | {r.get('n_steps', '-')} | {f(r, 'wall_ms_per_step', fmt='{:.2f}')} |")
 
 
 def variant(row):
@@ -140,13 +158,16 @@ def plot_convergence(rows, png):
         for r in rows:
             if key in r:
                 groups.setdefault(variant(r), []).append(r)
-        for name, group in sorted(groups.items()):
+        for i, (name, group) in enumerate(sorted(groups.items())):
             xs = [1e3 * r["dx_m"] for r in group]
             ys = [r[key] * (1e3 if key.endswith("_m") else 1.0) for r in group]
             ax.plot(xs, ys, "o-" if not name else "s", label=name or "alpha 1, c0 9.9 m/s")
             for x, y, r in zip(xs, ys, group):
                 wall = f"{r['wall_s'] / 60:.1f} min" if np.isfinite(r["wall_s"]) else "unfinished"
-                ax.annotate(wall, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
+                if r["status"] != "completed":
+                    wall += f", stopped at {r['t_end']:.2f} s"
+                ax.annotate(wall, (x, y), textcoords="offset points", xytext=(-6 if name else 4, 10 - 10 * i),
+                            ha="right" if name else "left", fontsize=7)
         ax.set_xlabel("dx (mm)")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
