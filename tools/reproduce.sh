@@ -18,7 +18,7 @@
 #                 the pulse_c1_wet run itself); obeys --only like the others
 #   --no-figures  runs and tables only
 #   --doc-figures DIR  also copy the figures docs/reproduction.md shows into DIR
-#                 (e.g. docs/figures/reproduction), as 64-colour PNGs (< 150 kB)
+#                 (e.g. docs/figures/reproduction), as 128-colour PNGs (< 150 kB)
 #
 # Every run writes OUT/<name>/run.h5, OUT/<name>.log (its stderr), OUT/<name>.time
 # (/usr/bin/time -v: wall, CPU, memory) and OUT/<name>.load (uptime before,
@@ -27,6 +27,9 @@
 # OUT/figures/*/. A run that fails is reported and the script goes on; the exit
 # code is the number of failed runs. Runs never overlap.
 set -u
+# Everything is in main, read whole before it runs: editing this file while it
+# runs (it takes an hour) no longer makes bash execute from a shifted offset.
+main() {
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="$here/build"
 out="$here/reproduction"
@@ -184,10 +187,12 @@ for name, made in [
 ]:
     f = os.path.join(src, made + ".png")
     if os.path.exists(f):
-        im = Image.open(f).convert("RGB").quantize(colors=64, method=Image.Quantize.MEDIANCUT)
+        im = Image.open(f).convert("RGB").quantize(colors=128, method=Image.Quantize.MEDIANCUT)
         im.save(os.path.join(dst, name + ".png"), optimize=True)
         print(f"   {name}.png <- {made}.png")
 PY
 fi
 echo "tables: $out/tables/, figures: $out/figures/, failed runs: $failed"
 exit "$failed"
+}
+main "$@"; exit

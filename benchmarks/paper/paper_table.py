@@ -8,7 +8,7 @@ the times of the first five peaks of |tip x| (the same prominence rule as
 tools/plot.py, which makes the snapshots at those peaks), the period read from
 them (the peaks of |x| alternate in sign, so one period spans two peak
 intervals: T = 2 (t_5 - t_1) / 4, the paper's way: 0.16 .. 1.30 s gives 0.57 s),
-and the extremes of the wall water levels. Only the series present are used.
+the extremes of the wall water levels and their first three crests. Only the series present are used.
 Reading a run that is still going needs HDF5_USE_FILE_LOCKING=FALSE.
 """
 
@@ -25,6 +25,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from plot import local_maxima, text  # noqa: E402  (one peak rule for figures and tables)
 
 N_PEAKS = 5
+N_LEVEL_PEAKS = 3
 
 
 def refine_peak(t, y, k):
@@ -85,6 +86,10 @@ def analyse(path, until=None):
                 row[f"{name}_max_m"] = float(np.max(w))
                 row[f"{name}_max_time_s"] = float(t[int(np.argmax(w))])
                 row[f"{name}_min_m"] = float(np.min(w))
+                # Fig. 10 compares the first crests: maxima of the rise above the initial level
+                for i, tp in enumerate(local_maxima(t, w - w[0], N_LEVEL_PEAKS)):
+                    row[f"{name}_peak{i + 1}_time_s"] = tp
+                    row[f"{name}_peak{i + 1}_m"] = float(w[int(np.searchsorted(t, tp))])
     return row
 
 
@@ -161,7 +166,7 @@ def plot_convergence(rows, png):
         for i, (name, group) in enumerate(sorted(groups.items())):
             xs = [1e3 * r["dx_m"] for r in group]
             ys = [r[key] * (1e3 if key.endswith("_m") else 1.0) for r in group]
-            ax.plot(xs, ys, "o-" if not name else "s", label=name or "alpha 1, c0 9.9 m/s")
+            ax.plot(xs, ys, "o-" if not name else "s^vDP"[i % 5], label=name or "alpha 1, c0 9.9 m/s")
             for x, y, r in zip(xs, ys, group):
                 wall = f"{r['wall_s'] / 60:.1f} min" if np.isfinite(r["wall_s"]) else "unfinished"
                 if r["status"] != "completed":
