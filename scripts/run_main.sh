@@ -3,17 +3,13 @@
 # (configs/paper/pulse_c1_wet.yaml: the submerged rubber plate under the
 # Makris-Black C1 pulse, dx = 1.5 mm), then plots it.
 #   bash scripts/run_main.sh [SCENE] [OUTDIR]
-#   SEICHE_MAIN_END=2.0 bash scripts/run_main.sh   # the paper's full 2 s
-# The default end time is 0.8 s: the coupled pulse runs currently stop with a
-# fluid RunError at the plate's clamped root at about 0.83 s at this
-# resolution (docs/reproduction.md, section 4.4); 0.8 s covers the first two
-# tip peaks and the third is at 0.71 s.
+#   SEICHE_MAIN_END=0.5 bash scripts/run_main.sh   # a shorter run (default: the paper's 2 s)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 SCENE="${1:-configs/paper/pulse_c1_wet.yaml}"
 OUT="${2:-out/main}"
-END="${SEICHE_MAIN_END:-0.8}"
+END="${SEICHE_MAIN_END:-2.0}"
 echo "== seiche run $SCENE --output $OUT --set time.end=$END"
 build/bin/seiche run "$SCENE" --output "$OUT" --set "time.end=$END"
 echo "== plotting into $OUT"

@@ -76,6 +76,8 @@ CoupledModel::CoupledModel(FluidPart fluid, std::vector<StructurePart> structure
 }
 
 void CoupledModel::set_barriers() {
+  // The water's wall images move with the edge, at the structure's velocity
+  // of the trial state.
   std::vector<Barrier> barriers;
   barrier_owner_.clear();
   for (std::size_t k = 0; k < structure_ptrs_.size(); ++k) {
@@ -230,9 +232,9 @@ void CoupledModel::step(double t, double dt) {
     ScopedTimer timer(timing_.fluid);
     fluid.begin_step(t, dt);
   }
-  // The water's wall-image loads of the last force pass (at t), held over the step.
+  // The water's wall-image load of the last force pass (at t) is the
+  // predictor of the step; step 8 replaces it by the mean over the step.
   collect_pressure_loads();
-  const std::vector<Vec2> pressure_force = report_.pressure_force;
   {
     ScopedTimer timer(timing_.structure);
     for (std::size_t k = 0; k < structures_.size(); ++k)
@@ -248,7 +250,7 @@ void CoupledModel::step(double t, double dt) {
   }
   report_ = CouplingStepReport{};
   report_.force.assign(structures_.size(), Vec2::Zero());
-  report_.pressure_force = pressure_force;
+  report_.pressure_force.assign(structures_.size(), Vec2::Zero());
   report_.n_invaders = static_cast<int>(contacts_.size());
   for (const Contact& c : contacts_) report_.max_overlap = std::max(report_.max_overlap, c.depth);
 
@@ -314,8 +316,6 @@ void CoupledModel::step(double t, double dt) {
       const Structure& s = *structure_ptrs_[k];
       for (const NodalLoad& l : loads_[k])
         energy_.work_contact_structures += l.force.dot(s.position(l.node) - s.position_old(l.node));
-      for (const NodalLoad& l : pressure_loads_[k])
-        energy_.work_pressure_structures += l.force.dot(s.position(l.node) - s.position_old(l.node));
     }
   }
 
@@ -326,18 +326,45 @@ void CoupledModel::step(double t, double dt) {
     fluid.add_force(contacts_[j].particle, lambda_[j] * contacts_[j].normal);
   }
 
-  // 7: accept, barriers at the new boundary, final kick.
-  {
-    ScopedTimer timer(timing_.structure);
-    for (auto& p : structures_) p.structure->accept_step();
-  }
+  // 7: barriers at the structures' trial state, final kick of the water.
   set_barriers();
   // Everything since the structures' first solve that is not detection,
   // block or structure time is the coupler's bookkeeping.
   const double t_since = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_other).count();
   timing_.other += t_since - (timing_.structure + timing_.block + timing_.detection - t_parts);
-  ScopedTimer timer(timing_.fluid);
-  fluid.end_step(t, dt);
+  {
+    ScopedTimer timer(timing_.fluid);
+    fluid.end_step(t, dt);
+  }
+  // 8: the water's wall-image load at t + dt is now known. The structures are
+  // solved again with the mean of the loads at t and t + dt (trapezoidal, as
+  // the water's two half kicks are): holding the load at t over the step
+  // lags it by dt/2 and feeds energy into the plate-water mode, which grows
+  // without viscosity (docs/coupler.md).
+  const std::vector<std::vector<NodalLoad>> p_start = pressure_loads_;
+  collect_pressure_loads();
+  {
+    ScopedTimer timer(timing_.structure);
+    for (std::size_t k = 0; k < structures_.size(); ++k) {
+      if (p_start[k].empty() && pressure_loads_[k].empty()) continue;
+      std::vector<NodalLoad> mean_load;
+      for (const NodalLoad& l : p_start[k]) mean_load.push_back({l.node, 0.5 * l.force});
+      for (const NodalLoad& l : pressure_loads_[k]) mean_load.push_back({l.node, 0.5 * l.force});
+      pressure_loads_[k].swap(mean_load);
+      Structure& s = *structures_[k].structure;
+      s.solve_step(t, dt, with_pressure(k, loads_[k]));
+      Vec2 total = Vec2::Zero();
+      for (const NodalLoad& l : pressure_loads_[k]) {
+        total += l.force;
+        if (params_.energy_budget)
+          energy_.work_pressure_structures += l.force.dot(s.position(l.node) - s.position_old(l.node));
+      }
+      report_.pressure_force[k] = total;
+      pressure_loads_[k].swap(mean_load);  // back to the load at t + dt for the next step's predictor
+    }
+    set_barriers();
+    for (auto& p : structures_) p.structure->accept_step();
+  }
 }
 
 void CoupledModel::record(TimeSeriesSink& out) const {

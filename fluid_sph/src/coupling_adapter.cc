@@ -61,7 +61,9 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
   if (params_.structure_boundary == FluidParams::StructureBoundary::mirror) {
     walls_ = barriers;
     build_csr(walls_, block_wall_start_, block_wall_list_);
-    wall_loads_.assign(walls_.size(), {});
+    // The loads of the last force pass stay readable until the next one
+    // (the coupler sets the barriers again after accepting a step).
+    if (wall_loads_.size() != walls_.size()) wall_loads_.assign(walls_.size(), {});
   } else {
     walls_.clear();
     block_wall_start_.assign(static_cast<std::size_t>(nc) + 1, 0);

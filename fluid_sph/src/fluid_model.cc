@@ -459,11 +459,17 @@ void FluidModel::force_loop() {
         ax += pax;
         ay += pay;
         if (image && wall_images) {
-          // Equal and opposite on the wall, lumped at the ends of the edge
-          // the image was made across, at the source's foot.
+          // The wall's share: the normal component, equal and opposite,
+          // lumped at the ends of the edge the image was made across, at the
+          // source's foot. A free-slip wall takes no tangential load; the
+          // images' tangential push (e.g. the vertical pressure gradient they
+          // complete beside a vertical face) stands for water beyond the
+          // wall, not for a traction on it.
           const int w = s_wall_[k];
           const double eta = s_eta_[k];
-          const Vec2 f = -mass_[i] * Vec2(pax, pay);
+          const Vec2 e = walls_[w].b - walls_[w].a;
+          const Vec2 nrm = Vec2(e.y(), -e.x()) / e.norm();
+          const Vec2 f = -mass_[i] * (nrm.x() * pax + nrm.y() * pay) * nrm;
           my_walls[2 * w] += (1.0 - eta) * f;
           my_walls[2 * w + 1] += eta * f;
         }

@@ -565,6 +565,7 @@ void PlateSystem::record(TimeSeriesSink& out) const {
   out.put("tip_displacement_y" + s, "m", tip.y());
   out.put("kinetic_energy_per_mass_solid" + s, "J/kg", kinetic_energy() / m.total_mass);
   out.put("strain_energy_solid" + s, "J/m", strain_energy());
+  out.put("gravity_energy_solid" + s, "J/m", gravity_energy());
   out.put("newton_iterations" + s, "1", m.last_iterations);
 }
 
@@ -688,6 +689,10 @@ double PlateSystem::strain_energy() const {
   double e = 0.0;
   impl_->assemble(impl_->u, nullptr, false, impl_->t_accepted, &e);
   return e;
+}
+double PlateSystem::gravity_energy() const {
+  const Vec2 g = impl_->common.body_force.gravity;
+  return -(g.x() * impl_->f_body_x.dot(impl_->u) + g.y() * impl_->f_body_y.dot(impl_->u));
 }
 double PlateSystem::mass() const { return impl_->total_mass; }
 int PlateSystem::newton_iterations() const { return impl_->last_iterations; }

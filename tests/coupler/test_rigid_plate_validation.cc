@@ -3,7 +3,8 @@
 // tank into levels of 0.10 m and 0.06 m (issue 4, "two compartments", in the
 // limit of an infinitely stiff plate). The coupler's barriers must stop the
 // pressure leaking through the 3 mm plate, which is thinner than the kernel
-// support, and the contact forces must carry the hydrostatic load:
+// support, and the water's load on the plate (its mirror images and contact)
+// must be the hydrostatic load:
 //   F_x = rho g (h_left^2 - h_right^2) / 2 = 31.39 N/m.
 // Coarse resolution for the test budget: dx = 6 mm (about 650 particles),
 // 1 s of simulated time on one fluid thread: 6.7 s wall (3.1 s CPU) measured
@@ -73,7 +74,7 @@ TEST(RigidPlateValidation, TwoCompartmentsHoldTheirLevels) {
     model.record(s);
     if (std::getenv("SEICHE_VERBOSE") && n_steps % 400 == 0)
       std::printf("t %.3f left %.4f right %.4f fx %.2f inv %g\n", t, s.values["water_level_left"],
-                  s.values["water_level_right"], s.values["contact_force_x"], s.values["n_invaders"]);
+                  s.values["water_level_right"], s.values["pressure_force_x"], s.values["n_invaders"]);
     // A leak through the plate would drive the two levels together: the mean
     // difference must not drift between the first and the second half of the
     // run (both levels also breathe by a few mm at this coarse dx while the
@@ -82,7 +83,7 @@ TEST(RigidPlateValidation, TwoCompartmentsHoldTheirLevels) {
     if (t > 0.2 && t <= 0.6) diff_early += diff, ++n_early;
     if (t > 0.6) diff_late += diff, ++n_late;
     if (t > 0.5) {
-      fx_sum += s.values["contact_force_x"];
+      fx_sum += s.values["contact_force_x"] + s.values["pressure_force_x"];
       left_sum += s.values["water_level_left"];
       right_sum += s.values["water_level_right"];
       ++n_avg;
@@ -93,8 +94,9 @@ TEST(RigidPlateValidation, TwoCompartmentsHoldTheirLevels) {
   }
   EXPECT_EQ(water->n_particles(), n0);
   EXPECT_EQ(count_left(), n_left0) << "particles crossed the plate";
-  // The contact forces carry the hydrostatic load of the levels measured over
-  // the averaging window (0.5 s to the end).
+  // The water's load on the plate (its wall images, plus contact where they
+  // do not stop a particle) is the hydrostatic load of the levels measured
+  // over the averaging window (0.5 s to the end).
   const double hl = left_sum / n_avg, hr = right_sum / n_avg;
   const double fx_expected = 1000.0 * 9.81 * (hl * hl - hr * hr) / 2.0;
   const double fx_nominal = 1000.0 * 9.81 * (h_left * h_left - h_right * h_right) / 2.0;

@@ -111,6 +111,7 @@ class CoupledModel final : public Model {
   const CouplingStepReport& last_report() const { return report_; }
   std::size_t n_structures() const { return structures_.size(); }
   const Structure& structure(std::size_t k) const { return *structures_[k].structure; }
+  const ParticleSystem& particles() const { return *fluid_.particles; }
 
   /// Cumulative work (J/m) since t = 0.
   struct EnergyBudget {

@@ -149,6 +149,8 @@ class PlateSystem : public Model, public coupling::Structure {
   Vec2 tip_reference_position() const;             ///< m
   double kinetic_energy() const;                   ///< J/m (accepted state)
   double strain_energy() const;                    ///< J/m (accepted state)
+  /// Potential energy of gravity relative to the reference configuration (J/m): -g . (F_body u).
+  double gravity_energy() const;
   double mass() const;                             ///< kg/m
   int newton_iterations() const;                   ///< of the last step
   int n_factorizations() const;                    ///< since construction

@@ -1,0 +1,242 @@
+// Validation of the coupled model with the real plate (solid_dealii) in the
+// real water (fluid_sph), issue 4: the scenes of configs/ at a coarse
+// dx = 3 mm (about 3 300 particles) on one fluid thread, built and stepped
+// through the application's own scene loader so the test sees exactly what
+// `seiche run` builds. Each TEST is one run; ctest starts each in its own
+// process. The printed line of each test is the measurement quoted in
+// docs/coupler.md ("Validation with the real plate").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "scene.h"
+#include "seiche/core/analysis.h"
+#include "seiche/coupler/coupled_model.h"
+#include "seiche/solid/solid.h"
+
+using namespace seiche;
+
+namespace {
+
+constexpr double kRho = 1000.0, kG = 9.81;
+const std::string kConfigs = SEICHE_SOURCE_DIR "/configs/";
+// Every run: coarse water on one thread, no output.
+const std::vector<std::string> kCoarse = {"fluid.dx=0.003", "fluid.threads=1"};
+
+struct Series : TimeSeriesSink {
+  std::map<std::string, std::vector<double>> v;
+  void put(const std::string& name, const std::string&, double value) override { v[name].push_back(value); }
+  const std::vector<double>& operator[](const std::string& name) const {
+    static const std::vector<double> none;
+    auto it = v.find(name);
+    return it == v.end() ? none : it->second;
+  }
+};
+
+struct CoupledRun {
+  std::shared_ptr<Model> model;
+  coupling::CoupledModel* coupled = nullptr;
+  const solid::PlateSystem* plate = nullptr;
+  std::vector<double> t;
+  Series s;
+};
+
+// Loads configs/<file> with the coarse settings and `extra` overrides, then
+// steps it to t_end recording every step; `each` sees the model after each step.
+void run_scene(CoupledRun& r, const std::string& file, std::vector<std::string> extra, double t_end,
+               const std::function<void(double)>& each = {}) {
+  std::vector<std::string> ov = kCoarse;
+  ov.insert(ov.end(), extra.begin(), extra.end());
+  r.model = app::load_scene(kConfigs + file, ov).model;
+  r.coupled = dynamic_cast<coupling::CoupledModel*>(r.model.get());
+  ASSERT_NE(r.coupled, nullptr) << file << " is not a coupled scene";
+  ASSERT_GE(r.coupled->n_structures(), 1u);
+  r.plate = dynamic_cast<const solid::PlateSystem*>(&r.coupled->structure(0));
+  ASSERT_NE(r.plate, nullptr);
+  double t = 0.0;
+  r.t.push_back(t);
+  r.coupled->record(r.s);
+  while (t < t_end - 1e-12) {
+    const double dt = std::min(r.coupled->stable_dt(), t_end - t);
+    r.coupled->step(t, dt);
+    t += dt;
+    r.t.push_back(t);
+    r.coupled->record(r.s);
+    if (each) each(t);
+  }
+}
+
+// The plate's outline (boundary nodes in edge order) at its current state.
+std::vector<Vec2> outline(const coupling::Structure& s) {
+  std::vector<Vec2> poly;
+  for (const auto& e : s.boundary_edges()) poly.push_back(s.position(e.a));
+  return poly;
+}
+
+bool inside(const Vec2& p, const std::vector<Vec2>& poly) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Vec2 &a = poly[i], &b = poly[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      in = !in;
+  }
+  return in;
+}
+
+int particles_inside(const CoupledRun& r) {
+  const auto poly = outline(*r.plate);
+  int n = 0;
+  for (const Vec2& x : r.coupled->particles().positions()) n += inside(x, poly);
+  return n;
+}
+
+int particles_left_of(const CoupledRun& r, double x_mid) {
+  int n = 0;
+  for (const Vec2& x : r.coupled->particles().positions()) n += x.x() < x_mid;
+  return n;
+}
+
+double mean(const CoupledRun& r, const std::string& name, double t0, double t1) {
+  return analysis::mean_over_window(r.t, r.s[name], t0, t1);
+}
+
+double max_abs(const CoupledRun& r, const std::string& name, double t0) {
+  double m = 0.0;
+  const auto& v = r.s[name];
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (r.t[k] >= t0) m = std::max(m, std::abs(v[k]));
+  return m;
+}
+
+// Tip deflection (m) of a cantilever of length L clamped at s = 0 under the
+// line load q(s) (N/m per m of width), Euler-Bernoulli with bending stiffness
+// EI: w_tip = int_0^L q(s) s^2 (3 L - s) / (6 EI) ds (Simpson, 2000 panels).
+double cantilever_tip(double L, double EI, const std::function<double(double)>& q) {
+  const int n = 2000;
+  const double hs = L / n;
+  double sum = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double s = i * hs;
+    const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    sum += w * q(s) * s * s * (3.0 * L - s);
+  }
+  return sum * hs / 3.0 / (6.0 * EI);
+}
+
+}  // namespace
+
+// The paper's tank and plate at rest (configs/submerged_plate_hydrostatic.yaml):
+// the plate must stay upright, the water push it equally from both sides and
+// nothing get into it. Vertically the water presses only on the plate's top
+// (its base is clamped to the floor, no water under it): F_y = -rho g (H - L) t,
+// printed beside the measured one but not asserted: the 3 mm top face is one
+// particle spacing wide at dx = 3 mm and its load is not resolved.
+TEST(PlateInWater, SubmergedPlateAtRestStaysUpright) {
+  CoupledRun r;
+  int inside_max = 0;
+  run_scene(r, "submerged_plate_hydrostatic.yaml", {}, 1.0, [&](double) {
+    if (r.t.size() % 50 == 0) inside_max = std::max(inside_max, particles_inside(r));
+  });
+  const double tip = max_abs(r, "tip_displacement_x", 0.5);
+  const double fx = mean(r, "pressure_force_x", 0.5, 1.0);
+  const double fy = mean(r, "pressure_force_y", 0.5, 1.0) + mean(r, "contact_force_y", 0.5, 1.0);
+  const double level = 0.5 * (mean(r, "water_level_left", 0.5, 1.0) + mean(r, "water_level_right", 0.5, 1.0));
+  const double L = 0.08, th = 0.003;
+  const double one_side = kRho * kG * (level * L - 0.5 * L * L);  // hydrostatic force on one face
+  const double fy_top = -kRho * kG * (level - L) * th;
+  const double weight = r.plate->mass() * kG;
+  std::printf("submerged plate at rest, dx 3 mm, 1 s: max |tip x| (0.5-1 s) %.4f mm; mean water force x %.4f N/m "
+              "(one face: %.2f N/m), y %.4f N/m (top-face hydrostatic %.4f N/m); root axial force weight + top "
+              "load %.3f N/m (buoyant weight %.3f N/m); level %.2f mm; particles inside the plate (max) %d\n",
+              1e3 * tip, fx, one_side, fy, fy_top, weight - fy, weight * (1.0 - kRho / 2000.0), 1e3 * level,
+              inside_max);
+  EXPECT_LT(tip, 1.0e-4);
+  EXPECT_LT(std::abs(fx), 0.01 * one_side);
+  EXPECT_EQ(inside_max, 0);
+  EXPECT_EQ(particles_inside(r), 0);
+}
+
+// configs/two_compartments.yaml: a stiff (1 GPa) plate taller than the water
+// splits the tank into levels of 0.10 and 0.06 m; they must hold within 1 mm
+// for 1 s and no particle may cross.
+TEST(PlateInWater, StiffPlateKeepsTwoCompartments) {
+  CoupledRun r;
+  int n_left0 = -1;
+  run_scene(r, "two_compartments.yaml", {}, 1.0, [&](double) {
+    if (n_left0 < 0) n_left0 = particles_left_of(r, 0.15);
+  });
+  const double l0 = mean(r, "water_level_left", 0.05, 0.25), r0 = mean(r, "water_level_right", 0.05, 0.25);
+  const double l1 = mean(r, "water_level_left", 0.8, 1.0), r1 = mean(r, "water_level_right", 0.8, 1.0);
+  std::printf("two compartments, 1 GPa plate, dx 3 mm: levels %.2f / %.2f mm (0.05-0.25 s), %.2f / %.2f mm "
+              "(0.8-1 s); particles left of the plate %d -> %d; max |tip x| %.4f mm\n",
+              1e3 * l0, 1e3 * r0, 1e3 * l1, 1e3 * r1, n_left0, particles_left_of(r, 0.15),
+              1e3 * max_abs(r, "tip_displacement_x", 0.0));
+  EXPECT_NEAR(l1, l0, 0.001);
+  EXPECT_NEAR(r1, r0, 0.001);
+  EXPECT_NEAR(l0, 0.10, 0.003);
+  EXPECT_NEAR(r0, 0.06, 0.003);
+  EXPECT_EQ(particles_left_of(r, 0.15), n_left0);
+}
+
+// The same compartments with a softer plate (E = 400 MPa, quadratic elements
+// so the mesh does not lock in bending): its mean tip deflection over the last
+// half second against an Euler-Bernoulli cantilever under the hydrostatic
+// pressure difference of the measured mean levels, within 5 %.
+TEST(PlateInWater, SoftPlateBendsLikeACantileverUnderTheLevelDifference) {
+  const double E = 4.0e8, nu = 0.3, th = 0.003, L = 0.12;
+  CoupledRun r;
+  run_scene(r, "two_compartments.yaml",
+            {"solid.material.youngs_modulus=4.0e8", "solid.plates[0].degree=2", "solid.plates[0].elements=[2,40]"},
+            1.0);
+  const double w = mean(r, "tip_displacement_x", 0.5, 1.0);
+  const double hl = mean(r, "water_level_left", 0.5, 1.0), hr = mean(r, "water_level_right", 0.5, 1.0);
+  const double EI = E / (1.0 - nu * nu) * th * th * th / 12.0;  // plane strain
+  auto q = [&](double s) { return kRho * kG * (std::max(0.0, hl - s) - std::max(0.0, hr - s)); };
+  const double w_beam = cantilever_tip(L, EI, q);
+  std::printf("two compartments, 400 MPa plate, dx 3 mm: mean tip x (0.5-1 s) %.4f mm, cantilever under the "
+              "mean levels %.2f / %.2f mm: %.4f mm (%+.2f %%)\n",
+              1e3 * w, 1e3 * hl, 1e3 * hr, 1e3 * w_beam, 100.0 * (w / w_beam - 1.0));
+  ASSERT_GT(w_beam, 0.002);  // "a few millimetres"
+  EXPECT_NEAR(w, w_beam, 0.05 * w_beam);
+}
+
+// configs/wet_free_vibration.yaml: the plate released from a 5 mm tip
+// deflection in still water swings with the water around it: its period is
+// longer than the dry plate's (the prestressed plate's first natural period).
+// The wet swing rides on the sloshing it starts and does not centre on zero
+// within 2 s, so the period is taken between successive maxima of the tip.
+TEST(PlateInWater, WetPeriodIsLongerThanDry) {
+  CoupledRun r;
+  run_scene(r, "wet_free_vibration.yaml", {}, 2.0);
+  const double f_dry = r.plate->natural_frequencies(1).at(0);
+  analysis::PeakOptions opt;
+  opt.min_prominence = 1.0e-3;  // m: skips the higher-mode ripple just after the release
+  opt.min_separation = 0.1;     // s
+  const auto peaks = analysis::find_peaks(r.t, r.s["tip_displacement_x"], opt);
+  ASSERT_GE(peaks.size(), 2u) << "fewer than two swings of the wet plate in 2 s";
+  const double wet = (peaks.back().time - peaks.front().time) / static_cast<double>(peaks.size() - 1);
+  std::printf("wet free vibration, dx 3 mm: wet period %.4f s (%zu maxima, first at %.3f s), dry period %.4f s "
+              "(f1 %.3f Hz), ratio %.2f\n",
+              wet, peaks.size(), peaks.front().time, 1.0 / f_dry, f_dry, wet * f_dry);
+  EXPECT_GT(wet, 1.5 / f_dry);
+}
+
+// Water on rubber: a plate as dense as the water (density ratio 1, the
+// hardest added-mass case for a partitioned scheme) under the paper's C1
+// pulse from rest must stay stable.
+TEST(PlateInWater, WaterOnRubberStaysStable) {
+  CoupledRun r;
+  run_scene(r, "paper/pulse_c1_wet.yaml", {"solid.material.density=1000"}, 1.0);
+  const double tip = max_abs(r, "tip_displacement_x", 0.0);
+  std::printf("water on rubber (plate density 1000 kg/m^3), C1 pulse, dx 3 mm, 1 s: max |tip x| %.2f mm, "
+              "max overlap %.3g m\n",
+              1e3 * tip, max_abs(r, "max_overlap", 0.0));
+  EXPECT_GT(tip, 1.0e-3);
+  EXPECT_LT(tip, 0.06);
+  EXPECT_EQ(particles_inside(r), 0);
+}
