@@ -24,14 +24,13 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 
-# Git revision for /meta.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE SEICHE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-  ERROR_QUIET)
-if(NOT SEICHE_GIT_REVISION)
-  set(SEICHE_GIT_REVISION "unknown")
-endif()
+# Git revision for /meta, taken at every build (not at configure time).
+set(SEICHE_GIT_REVISION_HEADER ${PROJECT_BINARY_DIR}/generated/seiche_git_revision.h)
+add_custom_target(seiche_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${SEICHE_GIT_REVISION_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${SEICHE_GIT_REVISION_HEADER}
+  COMMENT "git revision for /meta")
 
 add_subdirectory(core)
 add_subdirectory(fluid_sph)

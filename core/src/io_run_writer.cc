@@ -12,6 +12,7 @@
 
 #include "seiche/core/errors.h"
 #include "seiche/core/output.h"
+#include "seiche_git_revision.h"  // generated at build time (cmake/git_revision.cmake)
 
 namespace seiche {
 

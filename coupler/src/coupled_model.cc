@@ -445,6 +445,12 @@ void CoupledModel::finish(MetaSink& meta, const std::vector<double>& time,
       for (double v : values) max_residual = std::max(max_residual, v);
   }
   meta.put("coupling_max_overlap", max_overlap, "m");
+  // Where the coupled step's wall time went (s, since construction).
+  meta.put("coupled_time_fluid", timing_.fluid, "s");
+  meta.put("coupled_time_structures", timing_.structure, "s");
+  meta.put("coupled_time_detection", timing_.detection, "s");
+  meta.put("coupled_time_invader_block", timing_.block, "s");
+  meta.put("coupled_time_other", timing_.other, "s");
   meta.put("coupling_max_residual_overlap", max_residual, "m");
 }
 

@@ -31,18 +31,25 @@ namespace {
 
 // --- numbers measured for docs/reproduction.md (see the commands there) ---
 // Regression tolerance on the tip history, relative to the reference's peak
-// |tip x|. Runs of one binary are bit-identical with 1 and 2 threads and with
-// any end time (measured, docs/reproduction.md); 1 % leaves room for another
+// |tip x|, compared up to kRegressionUntil. Runs of one binary are
+// bit-identical for one thread count; a 2-thread run (wall loads summed per
+// thread) agrees with the 1-thread reference to 3e-13 m up to 0.7 s, then an
+// event near 0.8 s amplifies the round-off to 2.8 % of the peak by 1 s
+// (docs/reproduction.md, section 8). Up to 0.75 s, 1 % leaves room for another
 // compiler's round-off while a change of method or parameters (dx 3 -> 2 mm
 // moves the first peak by 3 %, alpha 1 -> 0.1 by more) fails.
+constexpr double kRegressionUntil = 0.75;  // s
 constexpr double kRegressionTol = 0.01;
-// The largest |tip x| up to kCompareUntil (the pulse's first peak, 0.16 s) at
-// the paper's dx = 1.5 mm, and the tolerance for the 3 mm run: the table of
-// docs/reproduction.md gives 11.48 mm (3 mm), 11.13 mm (2 mm), 11.17 mm
-// (1.5 mm), i.e. a coarse-grid error of 0.32 mm; the tolerance is 1.5 times that.
-constexpr double kCompareUntil = 0.3;          // s
-constexpr double kFullResolutionPeak = 0.011166;  // m
-constexpr double kCoarsePeakTol = 0.0005;      // m
+// The largest |tip x| up to kCompareUntil (the pulse's first peak, 0.15 s)
+// at the paper's dx = 1.5 mm, and the tolerance for the 3 mm run. With the
+// mirror-wall plate boundary (docs/coupler.md) the first peak is 11.26 mm at
+// 1.5 mm and 10.67 mm at 3 mm (this commit's binary; docs/reproduction.md has
+// 11.01 / 10.52 / 10.42 mm for 1.5 / 2 / 3 mm from commit e4eeb98, whose wall
+// load was held at t): a coarse-grid error of 0.6 mm; the tolerance is 1.5
+// times that.
+constexpr double kCompareUntil = 0.3;             // s
+constexpr double kFullResolutionPeak = 0.011262;  // m
+constexpr double kCoarsePeakTol = 0.0009;         // m
 
 struct Series {
   std::vector<double> t, x, y;
@@ -123,7 +130,7 @@ TEST(PaperPulseC1Wet, CoarseRunMatchesReferenceAndFullResolutionPeak) {
     const double scale = peak_abs(ref.x);
     ASSERT_GT(scale, 1e-3) << "the reference plate barely moved: wrong reference";
     double worst = 0.0, worst_t = 0.0;
-    for (std::size_t k = 0; k < ref.t.size(); ++k) {
+    for (std::size_t k = 0; k < ref.t.size() && ref.t[k] <= kRegressionUntil; ++k) {
       const double dx = std::abs(interpolate(run.t, run.x, ref.t[k]) - ref.x[k]);
       const double dy = std::abs(interpolate(run.t, run.y, ref.t[k]) - ref.y[k]);
       if (std::max(dx, dy) > worst) worst = std::max(dx, dy), worst_t = ref.t[k];
