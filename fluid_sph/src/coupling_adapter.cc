@@ -60,6 +60,13 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
   build_csr(barriers_, block_barrier_start_, block_barrier_list_);
   if (params_.structure_boundary == FluidParams::StructureBoundary::mirror) {
     walls_ = barriers;
+    // Outward normals (counter-clockwise outlines), once per set of barriers.
+    wall_normal_.resize(walls_.size());
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      const Vec2 e = walls_[w].b - walls_[w].a;
+      const double len = e.norm();
+      wall_normal_[w] = len > 0.0 ? Vec2(e.y() / len, -e.x() / len) : Vec2::Zero();
+    }
     build_csr(walls_, block_wall_start_, block_wall_list_);
     // The loads of the last force pass stay readable until the next one
     // (the coupler sets the barriers again after accepting a step).

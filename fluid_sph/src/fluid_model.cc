@@ -237,7 +237,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
         const double len2 = e.squaredNorm();
         if (len2 == 0.0) continue;
         const double len = std::sqrt(len2);
-        const Vec2 nrm(e.y() / len, -e.x() / len);  // outward: counter-clockwise outline
+        const Vec2& nrm = wall_normal_[w];
         const double dist = (p - bar.a).dot(nrm);
         if (dist <= 0.0 || dist >= sup) continue;
         const double eta = (p - bar.a).dot(e) / len2;
@@ -251,8 +251,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
       }
       for (const Best& b : best) {
         const auto& bar = walls_[b.wall];
-        const Vec2 e = bar.b - bar.a;
-        const Vec2 nrm = Vec2(e.y(), -e.x()).normalized();
+        const Vec2& nrm = wall_normal_[b.wall];
         const double eta = std::clamp(b.eta, 0.0, 1.0);
         const Vec2 vw = (1.0 - eta) * bar.va + eta * bar.vb;
         Seed sd;
@@ -467,8 +466,7 @@ void FluidModel::force_loop() {
           // wall, not for a traction on it.
           const int w = s_wall_[k];
           const double eta = s_eta_[k];
-          const Vec2 e = walls_[w].b - walls_[w].a;
-          const Vec2 nrm = Vec2(e.y(), -e.x()) / e.norm();
+          const Vec2& nrm = wall_normal_[w];
           const Vec2 f = -mass_[i] * (nrm.x() * pax + nrm.y() * pay) * nrm;
           my_walls[2 * w] += (1.0 - eta) * f;
           my_walls[2 * w + 1] += eta * f;

@@ -173,6 +173,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   // The barriers as given (no tank images), per cell those touching its 3 x 3
   // block (CSR), and the force on each from the last force pass.
   std::vector<seiche::coupling::Barrier> walls_;
+  std::vector<Vec2> wall_normal_;  // outward unit normal of each wall
   std::vector<int> block_wall_start_, block_wall_list_;
   std::vector<seiche::coupling::BarrierLoad> wall_loads_;
   std::vector<Vec2> wall_buffer_;  // per thread: 2 loads per wall
