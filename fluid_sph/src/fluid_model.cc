@@ -132,12 +132,19 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
           top = box.lo.y() + size.y() * stretch;
         }
         const Vec2 p(x, y);
+        // A site dx/2 from a face (a face on a lattice line, as the paper's
+        // plate at dx = 1.5 mm) is kept even if the structure's settled
+        // outline (the plate pre-stressed under its weight bulges by ~1e-7 m)
+        // or round-off puts it a hair closer: 1 % of dx of tolerance, so that
+        // a whole column beside the face is not left empty, a void of one dx
+        // that the water would fall into at the start.
+        const double min_gap = 0.49 * dx;
         bool excluded = false;
         for (const auto& poly : structures) {
           if (poly.size() < 3) continue;
           if (inside_polygon(p, poly)) excluded = true;
           for (std::size_t e = 0; e < poly.size() && !excluded; ++e)
-            if (distance_to_segment(p, poly[e], poly[(e + 1) % poly.size()]) < 0.5 * dx) excluded = true;
+            if (distance_to_segment(p, poly[e], poly[(e + 1) % poly.size()]) < min_gap) excluded = true;
           if (excluded) break;
         }
         if (excluded) {

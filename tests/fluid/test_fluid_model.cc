@@ -46,6 +46,28 @@ TEST(FluidModel, StructuresLeaveOutLatticeSites) {
   }
 }
 
+
+// The paper's plate at dx = 1.5 mm has its faces on lattice lines: the columns
+// beside it sit exactly dx/2 from the faces and belong to the water, also when
+// the plate's settled outline (pre-stressed under its weight) bulges by 1e-7 m.
+// Excluding them left a void one dx wide beside each face that the water fell
+// into at the start (rms speed 1 cm/s after 0.4 ms, the tip drifting by 1 mm).
+TEST(FluidModel, SitesHalfASpacingFromAFaceAreKept) {
+  const double bulge = 1e-7;
+  const std::vector<std::vector<Vec2>> plate{{Vec2(0.1485 - bulge, 0.0), Vec2(0.1515 + bulge, 0.0),
+                                              Vec2(0.1515 + bulge, 0.08), Vec2(0.1485 - bulge, 0.08)}};
+  FluidModel m(ftest::paper_tank(0.0015), ftest::paper_common(), plate);
+  int left = 0, right = 0;
+  for (const Vec2& p : m.positions()) {
+    if (p.y() > 0.08) continue;
+    if (std::abs(p.x() - 0.14775) < 1e-9) ++left;
+    if (std::abs(p.x() - 0.15225) < 1e-9) ++right;
+  }
+  // Rows (j + 1/2) 0.1/67 below the top face: 54 of them.
+  EXPECT_EQ(left, 54);
+  EXPECT_EQ(right, 54);
+  EXPECT_EQ(m.n_excluded_sites(), 2u * 54u);  // only the two columns inside the plate
+}
 TEST(FluidModel, SameResultForAnyThreadCount) {
   FluidParams p = ftest::paper_tank(0.004);
   p.perturbation_mode = 1;
