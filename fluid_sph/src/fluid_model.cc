@@ -106,61 +106,112 @@ FluidModel::FluidModel(const FluidParams& params, const SceneCommon& common,
   compute_rates(0.0);
 }
 
+namespace {
+
+// The outline as an axis-aligned rectangle, if it is one within tol (a plate
+// standing upright; its settled outline deviates from the box by ~1e-7 m).
+bool as_axis_aligned_box(const std::vector<Vec2>& poly, double tol, Vec2& lo, Vec2& hi) {
+  if (poly.size() < 4) return false;
+  lo = hi = poly[0];
+  for (const Vec2& q : poly) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  for (const Vec2& q : poly) {
+    const bool on_side = std::abs(q.x() - lo.x()) < tol || std::abs(q.x() - hi.x()) < tol ||
+                         std::abs(q.y() - lo.y()) < tol || std::abs(q.y() - hi.y()) < tol;
+    if (!on_side) return false;
+  }
+  double area = 0.0;  // shoelace; a box has the area of its bounding box
+  for (std::size_t e = 0; e < poly.size(); ++e) {
+    const Vec2& a = poly[e];
+    const Vec2& b = poly[(e + 1) % poly.size()];
+    area += a.x() * b.y() - b.x() * a.y();
+  }
+  const Vec2 size = hi - lo;
+  return std::abs(0.5 * std::abs(area) - size.x() * size.y()) < tol * 2.0 * (size.x() + size.y());
+}
+
+// [lo, hi] cut at the interior points of `cuts` (sorted, duplicates within tol merged).
+std::vector<std::pair<double, double>> split_interval(double lo, double hi, std::vector<double> cuts, double tol) {
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<std::pair<double, double>> out;
+  double a = lo;
+  for (double c : cuts) {
+    if (c <= a + tol || c >= hi - tol) continue;
+    out.push_back({a, c});
+    a = c;
+  }
+  out.push_back({a, hi});
+  return out;
+}
+
+}  // namespace
+
 void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& structures) {
   const double dx = params_.dx;
   const double g = std::max(0.0, -body_.gravity.y());
+  // Structures that are axis-aligned rectangles (upright plates) get the
+  // lattice fitted to their faces: the water is cut into vertical strips at
+  // their vertical faces and, in a strip a structure spans, into intervals at
+  // its horizontal faces; each piece has a whole number of cells of about dx.
+  // So every face has its first particles dx/2 away, as a tank wall has,
+  // instead of a gap of up to one dx that the water falls into at the start.
+  const double tol = 1e-3 * dx;
+  std::vector<std::pair<Vec2, Vec2>> boxes;
+  for (const auto& poly : structures) {
+    Vec2 lo, hi;
+    if (as_axis_aligned_box(poly, tol, lo, hi)) boxes.push_back({lo, hi});
+  }
   for (const WaterBox& box : params_.water) {
     const Vec2 size = box.hi - box.lo;
-    // Whole number of lattice cells per side: the spacing is adjusted by less
-    // than half a cell so the water block has exactly the requested size.
-    const int nx = std::max(1, static_cast<int>(std::lround(size.x() / dx)));
-    const int ny = std::max(1, static_cast<int>(std::lround(size.y() / dx)));
-    const double sx = size.x() / nx, sy = size.y() / ny;
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const double x = box.lo.x() + (i + 0.5) * sx;
-        double y = box.lo.y() + (j + 0.5) * sy;
-        double top = box.hi.y();
-        double stretch = 1.0;
-        if (params_.perturbation_mode > 0) {
-          // First-order sloshing mode n: surface eta(x) = A cos(n pi x / L);
-          // the column above the box floor is stretched uniformly.
-          const double eta = params_.perturbation_amplitude *
-                             std::cos(params_.perturbation_mode * M_PI * x / tank_.length);
-          stretch = (size.y() + eta) / size.y();
-          y = box.lo.y() + (y - box.lo.y()) * stretch;
-          top = box.lo.y() + size.y() * stretch;
+    const std::size_t n_before = pos_.size();
+    std::vector<double> x_cuts;
+    for (const auto& b : boxes) x_cuts.insert(x_cuts.end(), {b.first.x(), b.second.x()});
+    for (const auto& [x0, x1] : split_interval(box.lo.x(), box.hi.x(), x_cuts, tol)) {
+      // The strip's rows: the box's height less what structures spanning the strip cover.
+      std::vector<std::pair<double, double>> rows{{box.lo.y(), box.hi.y()}};
+      for (const auto& b : boxes) {
+        if (b.first.x() > x0 + tol || b.second.x() < x1 - tol) continue;
+        std::vector<std::pair<double, double>> left;
+        for (const auto& [y0, y1] : rows) {
+          if (b.second.y() <= y0 + tol || b.first.y() >= y1 - tol) {
+            left.push_back({y0, y1});
+            continue;
+          }
+          if (b.first.y() > y0 + tol) left.push_back({y0, b.first.y()});
+          if (b.second.y() < y1 - tol) left.push_back({b.second.y(), y1});
         }
-        const Vec2 p(x, y);
-        // A site dx/2 from a face (a face on a lattice line, as the paper's
-        // plate at dx = 1.5 mm) is kept even if the structure's settled
-        // outline (the plate pre-stressed under its weight bulges by ~1e-7 m)
-        // or round-off puts it a hair closer: 1 % of dx of tolerance, so that
-        // a whole column beside the face is not left empty, a void of one dx
-        // that the water would fall into at the start.
-        const double min_gap = 0.49 * dx;
-        bool excluded = false;
-        for (const auto& poly : structures) {
-          if (poly.size() < 3) continue;
-          if (inside_polygon(p, poly)) excluded = true;
-          for (std::size_t e = 0; e < poly.size() && !excluded; ++e)
-            if (distance_to_segment(p, poly[e], poly[(e + 1) % poly.size()]) < min_gap) excluded = true;
-          if (excluded) break;
+        rows.swap(left);
+      }
+      // Whole number of lattice cells per piece: the spacing is adjusted by
+      // less than half a cell so the piece is filled exactly.
+      const int nx = std::max(1, static_cast<int>(std::lround((x1 - x0) / dx)));
+      const double sx = (x1 - x0) / nx;
+      for (const auto& [y0, y1] : rows) {
+        const int ny = std::max(1, static_cast<int>(std::lround((y1 - y0) / dx)));
+        const double sy = (y1 - y0) / ny;
+        for (int j = 0; j < ny; ++j) {
+          for (int i = 0; i < nx; ++i) {
+            const double x = x0 + (i + 0.5) * sx;
+            double y = y0 + (j + 0.5) * sy;
+            double top = box.hi.y();
+            double stretch = 1.0;
+            if (params_.perturbation_mode > 0) {
+              // First-order sloshing mode n: surface eta(x) = A cos(n pi x / L);
+              // the column above the box floor is stretched uniformly.
+              const double eta = params_.perturbation_amplitude *
+                                 std::cos(params_.perturbation_mode * M_PI * x / tank_.length);
+              stretch = (size.y() + eta) / size.y();
+              y = box.lo.y() + (y - box.lo.y()) * stretch;
+              top = box.lo.y() + size.y() * stretch;
+            }
+            add_site(Vec2(x, y), top, sx, sy * stretch, structures, g);
+          }
         }
-        if (excluded) {
-          ++n_excluded_sites_;
-          continue;
-        }
-        // Hydrostatic start (PHYSICS.md section 3): rho from the Tait inverse
-        // of rho0 g (H - y); mass = rho * cell area so that the lattice is
-        // the compressed state at rest.
-        const double rho = eos_.density(params_.density * g * (top - y));
-        pos_.push_back(p);
-        rho_.push_back(rho);
-        mass_.push_back(rho * sx * sy * stretch);
-        ids_.push_back(static_cast<int>(ids_.size()));
       }
     }
+    // Left out: the sites of the box's plain lattice the structures took.
+    const long plain = std::lround(size.x() / dx) * std::lround(size.y() / dx);
+    const long made = static_cast<long>(pos_.size() - n_before);
+    if (plain > made) n_excluded_sites_ += static_cast<std::size_t>(plain - made);
   }
   const std::size_t n = pos_.size();
   pos_old_ = pos_;
@@ -170,6 +221,35 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
   ext_force_.assign(n, Vec2::Zero());
   drho_.assign(n, 0.0);
   max_mu_.assign(n, 0.0);
+}
+
+// One lattice site: left out if inside a structure or closer than dx/2 to one
+// (counted per water box by the caller),
+// else a particle of hydrostatic density and mass rho * area.
+void FluidModel::add_site(const Vec2& p, double top, double sx, double sy,
+                          const std::vector<std::vector<Vec2>>& structures, double g) {
+  // Closer than half the local spacing (dx fitted to the piece) is left out.
+  // A site half a spacing from a face is kept even if the structure's settled outline
+  // (the plate pre-stressed under its weight bulges by ~1e-7 m) or round-off
+  // puts it a hair closer: 1 % of dx of tolerance, so that a whole column
+  // beside the face is not left empty, a void of one dx that the water would
+  // fall into at the start.
+  const double min_gap = 0.98 * 0.5 * std::min(sx, sy);
+  for (const auto& poly : structures) {
+    if (poly.size() < 3) continue;
+    bool excluded = inside_polygon(p, poly);
+    for (std::size_t e = 0; e < poly.size() && !excluded; ++e)
+      if (distance_to_segment(p, poly[e], poly[(e + 1) % poly.size()]) < min_gap) excluded = true;
+    if (excluded) return;
+  }
+  // Hydrostatic start (PHYSICS.md section 3): rho from the Tait inverse of
+  // rho0 g (H - y); mass = rho * cell area so that the lattice is the
+  // compressed state at rest.
+  const double rho = eos_.density(params_.density * g * (top - p.y()));
+  pos_.push_back(p);
+  rho_.push_back(rho);
+  mass_.push_back(rho * sx * sy);
+  ids_.push_back(static_cast<int>(ids_.size()));
 }
 
 // ---------------------------------------------------------------------------

@@ -47,27 +47,44 @@ TEST(FluidModel, StructuresLeaveOutLatticeSites) {
 }
 
 
-// The paper's plate at dx = 1.5 mm has its faces on lattice lines: the columns
-// beside it sit exactly dx/2 from the faces and belong to the water, also when
-// the plate's settled outline (pre-stressed under its weight) bulges by 1e-7 m.
-// Excluding them left a void one dx wide beside each face that the water fell
-// into at the start (rms speed 1 cm/s after 0.4 ms, the tip drifting by 1 mm).
-TEST(FluidModel, SitesHalfASpacingFromAFaceAreKept) {
-  const double bulge = 1e-7;
-  const std::vector<std::vector<Vec2>> plate{{Vec2(0.1485 - bulge, 0.0), Vec2(0.1515 + bulge, 0.0),
-                                              Vec2(0.1515 + bulge, 0.08), Vec2(0.1485 - bulge, 0.08)}};
-  FluidModel m(ftest::paper_tank(0.0015), ftest::paper_common(), plate);
-  int left = 0, right = 0;
-  for (const Vec2& p : m.positions()) {
-    if (p.y() > 0.08) continue;
-    if (std::abs(p.x() - 0.14775) < 1e-9) ++left;
-    if (std::abs(p.x() - 0.15225) < 1e-9) ++right;
+// The lattice is fitted to an upright plate's faces: beside each face and
+// above its top the first particles stand dx/2 away, as beside a tank wall,
+// whether or not the faces fall on the tank's lattice (dx = 3 mm puts the
+// paper's faces on lattice sites, 1.5 mm on lattice lines; an off-centre
+// plate neither), and also when the plate's settled outline bulges by 1e-7 m.
+// A gap of up to one dx is a void the water falls into at the start (at
+// 1.5 mm the rms speed was 1 cm/s after 0.4 ms and the tip drifted by 1 mm).
+TEST(FluidModel, LatticeFitsAnUprightPlatesFaces) {
+  const double bulge = 1e-7, t = 0.003, top = 0.08;
+  for (double dx : {0.003, 0.0015, 0.002}) {
+    for (double xc : {0.15, 0.1403}) {
+      const double xl = xc - 0.5 * t - bulge, xr = xc + 0.5 * t + bulge;
+      const std::vector<std::vector<Vec2>> plate{{Vec2(xl, 0.0), Vec2(xr, 0.0), Vec2(xr, top), Vec2(xl, top)}};
+      FluidModel m(ftest::paper_tank(dx), ftest::paper_common(), plate);
+      double gap_left = 1.0, gap_right = 1.0, gap_top = 1.0;
+      for (const Vec2& p : m.positions()) {
+        if (p.y() < top) {
+          if (p.x() < xl) gap_left = std::min(gap_left, xl - p.x());
+          if (p.x() > xr) gap_right = std::min(gap_right, p.x() - xr);
+        } else if (p.x() > xl && p.x() < xr) {
+          gap_top = std::min(gap_top, p.y() - top);
+        }
+      }
+      const std::string where = "dx " + std::to_string(dx) + ", plate at x " + std::to_string(xc);
+      // Half the fitted spacing: each piece holds a whole number n of cells, so
+      // the spacing differs from dx by at most dx / (2 n) (n = 7 above the top
+      // at dx = 3 mm: 2.86 mm).
+      EXPECT_NEAR(gap_left, 0.5 * dx, 0.05 * dx) << where;
+      EXPECT_NEAR(gap_right, 0.5 * dx, 0.05 * dx) << where;
+      EXPECT_NEAR(gap_top, 0.5 * dx, 0.05 * dx) << where;
+      // The tank's lattice holds round(0.30 / dx) x round(0.10 / dx) sites; the
+      // plate takes about its own area of them.
+      const double taken = static_cast<double>(m.n_excluded_sites());
+      EXPECT_NEAR(taken, t * top / (dx * dx), 0.1 * t * top / (dx * dx) + 2.0 * top / dx) << where;
+    }
   }
-  // Rows (j + 1/2) 0.1/67 below the top face: 54 of them.
-  EXPECT_EQ(left, 54);
-  EXPECT_EQ(right, 54);
-  EXPECT_EQ(m.n_excluded_sites(), 2u * 54u);  // only the two columns inside the plate
 }
+
 TEST(FluidModel, SameResultForAnyThreadCount) {
   FluidParams p = ftest::paper_tank(0.004);
   p.perturbation_mode = 1;

@@ -121,6 +121,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
 
  private:
   void generate_particles(const std::vector<std::vector<Vec2>>& structures);
+  void add_site(const Vec2& p, double top, double sx, double sy, const std::vector<std::vector<Vec2>>& structures,
+                double g);
   void compute_rates(double t);  // neighbour search + force pass at pos_, vel_, rho_eval_
   void build_neighbour_data(const std::vector<double>& rho_for_pressure, double t);
   template <bool kBarriers, int kVisc>
