@@ -182,10 +182,14 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
         rows.swap(left);
       }
       // Whole number of lattice cells per piece: the spacing is adjusted by
-      // less than half a cell so the piece is filled exactly.
+      // less than half a cell so the piece is filled exactly. A sliver
+      // thinner than dx/2 (a plate next to a tank wall, a top just under the
+      // surface) stays empty rather than hold squeezed particles.
+      if (x1 - x0 < 0.5 * dx) continue;
       const int nx = std::max(1, static_cast<int>(std::lround((x1 - x0) / dx)));
       const double sx = (x1 - x0) / nx;
       for (const auto& [y0, y1] : rows) {
+        if (y1 - y0 < 0.5 * dx) continue;
         const int ny = std::max(1, static_cast<int>(std::lround((y1 - y0) / dx)));
         const double sy = (y1 - y0) / ny;
         for (int j = 0; j < ny; ++j) {

@@ -85,6 +85,16 @@ TEST(FluidModel, LatticeFitsAnUprightPlatesFaces) {
   }
 }
 
+// A plate whose top is 0.4 mm under the surface (dx = 3 mm) leaves the sliver
+// above it empty instead of filling it with one squeezed row.
+TEST(FluidModel, SliverAboveAPlateStaysEmpty) {
+  const double top = 0.0996;
+  const std::vector<std::vector<Vec2>> plate{
+      {Vec2(0.1485, 0.0), Vec2(0.1515, 0.0), Vec2(0.1515, top), Vec2(0.1485, top)}};
+  FluidModel m(ftest::paper_tank(0.003), ftest::paper_common(), plate);
+  for (const Vec2& p : m.positions()) ASSERT_FALSE(p.x() > 0.1485 && p.x() < 0.1515) << p.transpose();
+}
+
 TEST(FluidModel, SameResultForAnyThreadCount) {
   FluidParams p = ftest::paper_tank(0.004);
   p.perturbation_mode = 1;
