@@ -506,16 +506,15 @@ void FluidModel::force_loop() {
   Vec2* xsph = xsph_.data();
   double* drho_out = drho_.data();
   double* mu_out = max_mu_.data();
-  // Loads on the walls whose images the particles meet, per band of rows
-  // (one thread sweeps a band in a fixed order; the bands are summed in
-  // order afterwards), so the loads are bitwise the same for any thread count
-  // like the particles' rates.
+  // Loads on the walls whose images the particles meet, per thread (summed
+  // in thread order afterwards, so the result depends on the thread count only).
   const std::size_t n_walls = wall_loads_.size();
   const bool wall_images = kBarriers && n_walls > 0;
-  if (wall_images) wall_buffer_.assign(2 * n_walls * static_cast<std::size_t>(n_bands), Vec2::Zero());
+  if (wall_images) wall_buffer_.assign(2 * n_walls * static_cast<std::size_t>(n_threads_), Vec2::Zero());
 
 #pragma omp parallel num_threads(n_threads_)
   {
+    Vec2* my_walls = wall_images ? wall_buffer_.data() + 2 * n_walls * omp_get_thread_num() : nullptr;
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
       acc[i].setZero();
@@ -527,7 +526,6 @@ void FluidModel::force_loop() {
       // Round-robin bands: the water fills the lowest rows.
 #pragma omp for schedule(static, 1)
       for (int band = colour; band < n_bands; band += 2) {
-        Vec2* band_walls = wall_images ? wall_buffer_.data() + 2 * n_walls * static_cast<std::size_t>(band) : nullptr;
         const int y_end = std::min(ny, (band + 1) * reach);
         for (int cy = band * reach; cy < y_end; ++cy) {
           for (int cx = 0; cx < nx; ++cx) {
@@ -633,8 +631,8 @@ void FluidModel::force_loop() {
                     const double eta = s_eta_[k];
                     const Vec2& nrm = wall_normal_[wall];
                     const Vec2 f = -mi * (nrm.x() * pax + nrm.y() * pay) * nrm;
-                    band_walls[2 * wall] += (1.0 - eta) * f;
-                    band_walls[2 * wall + 1] += eta * f;
+                    my_walls[2 * wall] += (1.0 - eta) * f;
+                    my_walls[2 * wall + 1] += eta * f;
                   }
                 }
               }
@@ -652,10 +650,10 @@ void FluidModel::force_loop() {
   }
   if (wall_images) {
     for (auto& l : wall_loads_) l = {};
-    for (int band = 0; band < n_bands; ++band)
+    for (int th = 0; th < n_threads_; ++th)
       for (std::size_t w = 0; w < n_walls; ++w) {
-        wall_loads_[w].fa += wall_buffer_[2 * (n_walls * band + w)];
-        wall_loads_[w].fb += wall_buffer_[2 * (n_walls * band + w) + 1];
+        wall_loads_[w].fa += wall_buffer_[2 * (n_walls * th + w)];
+        wall_loads_[w].fb += wall_buffer_[2 * (n_walls * th + w) + 1];
       }
   }
 }

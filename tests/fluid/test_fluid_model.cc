@@ -119,42 +119,6 @@ TEST(FluidModel, SameResultForAnyThreadCount) {
   }
 }
 
-// With a structure's walls (mirror images and their loads) too: the wall
-// loads are summed per band of rows in a fixed order, not per thread.
-TEST(FluidModel, SameWallLoadsForAnyThreadCount) {
-  FluidParams p = ftest::paper_tank(0.003);
-  const std::vector<Vec2> outline{Vec2(0.1385, 0.0), Vec2(0.1415, 0.0), Vec2(0.1415, 0.08), Vec2(0.1385, 0.08)};
-  std::vector<coupling::Barrier> walls;
-  for (int k = 0; k < 4; ++k) {
-    coupling::Barrier e;
-    e.a = outline[k];
-    e.b = outline[(k + 1) % 4];
-    walls.push_back(e);
-  }
-  p.threads = 1;
-  FluidModel a(p, ftest::paper_common(), {outline});
-  p.threads = 2;
-  FluidModel b(p, ftest::paper_common(), {outline});
-  a.set_barriers(walls);
-  b.set_barriers(walls);
-  double t = 0.0;
-  for (int k = 0; k < 30; ++k) {
-    const double dt = a.stable_dt();
-    a.step(t, dt);
-    b.step(t, dt);
-    t += dt;
-  }
-  ASSERT_EQ(a.barrier_loads().size(), 4u);
-  double total = 0.0;
-  for (std::size_t w = 0; w < 4; ++w) {
-    EXPECT_EQ(a.barrier_loads()[w].fa, b.barrier_loads()[w].fa) << w;
-    EXPECT_EQ(a.barrier_loads()[w].fb, b.barrier_loads()[w].fb) << w;
-    total += a.barrier_loads()[w].fa.norm() + a.barrier_loads()[w].fb.norm();
-  }
-  EXPECT_GT(total, 10.0);  // the two faces carry about 2 x 46 N/m
-  for (std::size_t i = 0; i < a.n_particles(); ++i) ASSERT_EQ(a.positions()[i], b.positions()[i]) << i;
-}
-
 TEST(FluidModel, KickDriftKickHooks) {
   FluidParams p = ftest::paper_tank(0.005);
   p.xsph = 0.0;

@@ -182,7 +182,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   std::vector<Vec2> wall_normal_;  // outward unit normal of each wall
   std::vector<int> block_wall_start_, block_wall_list_;
   std::vector<seiche::coupling::BarrierLoad> wall_loads_;
-  std::vector<Vec2> wall_buffer_;  // per band of rows: 2 loads per wall
+  std::vector<Vec2> wall_buffer_;  // per thread: 2 loads per wall
 
   double t_search_ = 0.0, t_force_ = 0.0;
   double a_max_ = 0.0, mu_max_ = 0.0;  // of the last force pass
