@@ -110,10 +110,10 @@ void CoupledModel::sample_pressure(std::size_t k, double wa, const std::vector<N
                                    const std::vector<NodalLoad>& b) {
   auto& out = pressure_loads_[k];
   out.clear();
-  for (const NodalLoad& l : a)
-    if (wa != 0.0) out.push_back({l.node, wa * l.force});
-  for (const NodalLoad& l : b)
-    if (wb != 0.0) out.push_back({l.node, wb * l.force});
+  if (wa != 0.0)
+    for (const NodalLoad& l : a) out.push_back({l.node, wa * l.force});
+  if (wb != 0.0)
+    for (const NodalLoad& l : b) out.push_back({l.node, wb * l.force});
 }
 
 std::vector<NodalLoad> CoupledModel::with_pressure(std::size_t k, const std::vector<NodalLoad>& contact) const {
@@ -389,6 +389,7 @@ void CoupledModel::step(double t, double dt) {
   {
     ScopedTimer timer(timing_.structure);
     for (std::size_t k = 0; k < structures_.size(); ++k) {
+      report_.pressure_force[k] = Vec2::Zero();
       if (pressure_loads_[k].empty()) continue;
       const Structure& s = *structure_ptrs_[k];
       Vec2 total = Vec2::Zero();

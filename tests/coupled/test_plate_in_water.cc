@@ -9,9 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -87,11 +87,7 @@ int particles_inside(const CoupledRun& r) {
   constexpr double kInsideTolerance = 3e-6;
   auto depth = [&](const Vec2& x) {
     double d = std::numeric_limits<double>::infinity();
-    for (const auto& [a, b] : edges) {
-      const Vec2 e = nodes[b] - nodes[a];
-      const double s = std::clamp((x - nodes[a]).dot(e) / e.squaredNorm(), 0.0, 1.0);
-      d = std::min(d, (x - nodes[a] - s * e).norm());
-    }
+    for (const auto& [a, b] : edges) d = std::min(d, coupling::point_edge_projection(x, nodes[a], nodes[b]).distance);
     return d;
   };
   int n = 0;
