@@ -13,13 +13,30 @@ namespace seiche::fluid {
 
 void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barriers) {
   barriers_.clear();
+  barrier_face_.clear();
+  const bool ghosts = params_.structure_boundary == FluidParams::StructureBoundary::ghost;
+  if (params_.structure_boundary != FluidParams::StructureBoundary::none) {
+    walls_ = barriers;
+    // Outward normals (counter-clockwise outlines), once per set of barriers.
+    wall_normal_.resize(walls_.size());
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      const Vec2 e = walls_[w].b - walls_[w].a;
+      const double len = e.norm();
+      wall_normal_[w] = len > 0.0 ? Vec2(e.y() / len, -e.x() / len) : Vec2::Zero();
+    }
+    // The faces and ghost sites of the outlines, built once (the coupler
+    // passes the same edges in the same order every step).
+    if (ghosts && faces_for_walls_ != walls_.size()) build_faces();
+    if (ghosts) place_ghosts();
+  }
   const double sup = kernel_.support();
   const double L = tank_.length, H = tank_.height;
   // A mirror particle stands for its source on the other side of a wall, so
   // a barrier near a wall gets its mirror image too: otherwise a pair between
   // a particle and the mirror image of a particle on the other side of a plate
   // clamped to the floor would leak pressure under the plate's base.
-  for (const auto& b : barriers) {
+  for (std::size_t q = 0; q < barriers.size(); ++q) {
+    const auto& b = barriers[q];
     const double xmin = std::min(b.a.x(), b.b.x()), xmax = std::max(b.a.x(), b.b.x());
     const double ymin = std::min(b.a.y(), b.b.y()), ymax = std::max(b.a.y(), b.b.y());
     double sx[3] = {1.0, 0.0, 0.0}, ox[3] = {0.0, 0.0, 0.0};
@@ -33,6 +50,7 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
       for (int j = 0; j < nym; ++j) {
         auto map = [&](const Vec2& p) { return Vec2(ox[i] + sx[i] * p.x(), oy[j] + sy[j] * p.y()); };
         barriers_.push_back({map(b.a), map(b.b), b.va, b.vb, b.structure});
+        if (ghosts) barrier_face_.push_back(wall_face_[q]);
       }
   }
 
@@ -61,15 +79,7 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
       for_block_cells(list[k], [&](int c) { entries[count[c]++] = static_cast<int>(k); });
   };
   build_csr(barriers_, block_barrier_start_, block_barrier_list_);
-  if (params_.structure_boundary == FluidParams::StructureBoundary::mirror) {
-    walls_ = barriers;
-    // Outward normals (counter-clockwise outlines), once per set of barriers.
-    wall_normal_.resize(walls_.size());
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-      const Vec2 e = walls_[w].b - walls_[w].a;
-      const double len = e.norm();
-      wall_normal_[w] = len > 0.0 ? Vec2(e.y() / len, -e.x() / len) : Vec2::Zero();
-    }
+  if (params_.structure_boundary != FluidParams::StructureBoundary::none) {
     build_csr(walls_, block_wall_start_, block_wall_list_);
     // The loads of the last force pass stay readable until the next one
     // (the coupler sets the barriers again after accepting a step).

@@ -65,7 +65,7 @@ double FluidModel::water_level(double x) const {
     grid_.for_each_in_block(cx, cy, [&](int k) {
       const double dx = x - s_x_[k], dy = y - s_y_[k];
       const double r2 = dx * dx + dy * dy;
-      if (r2 < sup * sup) c += s_m_[k] / rho_[s_src_[k]] * kernel_.value(std::sqrt(r2));
+      if (r2 < sup * sup && s_src_[k] >= 0) c += s_m_[k] / rho_[s_src_[k]] * kernel_.value(std::sqrt(r2));
     });
     return c;
   };
@@ -147,6 +147,7 @@ std::vector<int> FluidModel::interacting_partners(std::size_t i) const {
   grid_.for_each_in_block(cx, cy, [&](int k) {
     const double dx = xi - s_x_[k], dy = yi - s_y_[k];
     if (dx * dx + dy * dy >= sup2) return;
+    if (s_src_[k] < 0) return;  // a structure's ghost
     if (s_real_[k] && static_cast<std::size_t>(s_src_[k]) == i) return;
     if ((check || s_kind_[k]) && !pair_allowed(xi, yi, cell, k)) return;
     out.push_back(s_src_[k]);
@@ -159,7 +160,7 @@ double FluidModel::bytes_per_particle() const {
   std::size_t bytes = 0;
   for (const auto* v : {&pos_, &pos_old_, &vel_, &acc_, &xsph_, &ext_force_}) bytes += v->capacity() * sizeof(Vec2);
   for (const auto* v : {&mass_, &rho_, &rho_eval_, &drho_, &max_mu_, &all_x_, &all_y_, &all_vx_, &all_vy_, &all_rho_,
-                        &s_x_, &s_y_, &s_vx_, &s_vy_, &s_rho_, &s_m_, &s_prho2_, &s_c_})
+                        &s_x_, &s_y_, &s_vx_, &s_vy_, &s_rho_, &s_m_, &s_prho2_, &s_c_, &all_m_})
     bytes += v->capacity() * sizeof(double);
   for (const auto* v : {&ids_, &all_src_, &s_src_}) bytes += v->capacity() * sizeof(int);
   bytes += s_real_.capacity();

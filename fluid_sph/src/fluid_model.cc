@@ -284,6 +284,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   all_kind_.assign(n, 0);
   all_wall_.assign(n, -1);
   all_eta_.assign(n, 0.0);
+  all_m_.assign(mass_.begin(), mass_.end());
   // Free-slip walls: a particle within the support of a wall gets a mirror
   // image across it with the normal velocity reversed, tangential kept, same
   // mass; near a corner also the image across both walls. The image's
@@ -304,14 +305,27 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   // gets an image across that edge's line, with the velocity relative to the
   // edge reflected (free slip on a moving wall) and the pressure continued
   // with the body force like the tank walls. One image per structure.
+  // Ghosts (structure_boundary: ghost) are seeds of kind 2 with no source
+  // particle; their mass holds their volume until their pressure is
+  // extrapolated after packing (structure_ghosts.cc).
   struct Seed {
     Vec2 x, v;
     double rho;
     int src, wall;
     double eta;
+    char kind;
+    double m;
   };
   std::vector<Seed> seeds;
-  if (!walls_.empty()) {
+  const bool ghosts = params_.structure_boundary == FluidParams::StructureBoundary::ghost;
+  if (ghosts) {
+    for (std::size_t g = 0; g < ghost_sites_.size(); ++g) {
+      if (!tank_.contains(ghost_x_[g])) continue;
+      const GhostSite& site = ghost_sites_[g];
+      seeds.push_back({ghost_x_[g], ghost_v_[g], params_.density, -1, site.wall, site.eta, 2, site.volume});
+    }
+  }
+  if (!walls_.empty() && params_.structure_boundary == FluidParams::StructureBoundary::mirror) {
     const double ext = 0.5 * params_.dx;  // a face's images reach this far past its end
     struct Best {
       int structure, wall;
@@ -355,12 +369,15 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
         sd.src = static_cast<int>(i);
         sd.wall = b.wall;
         sd.eta = eta;
+        sd.kind = 1;
+        sd.m = mass_[i];
         seeds.push_back(sd);
       }
     }
   }
   n_structure_images_ = 0;
-  auto push = [&](double x, double y, double vx, double vy, double rho, int src, char kind, int wall, double eta) {
+  auto push = [&](double x, double y, double vx, double vy, double rho, int src, char kind, int wall, double eta,
+                  double m) {
     all_x_.push_back(x);
     all_y_.push_back(y);
     all_vx_.push_back(vx);
@@ -370,9 +387,11 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     all_kind_.push_back(kind);
     all_wall_.push_back(wall);
     all_eta_.push_back(eta);
+    all_m_.push_back(m);
     if (kind) ++n_structure_images_;
   };
-  // Tank images of the particles (kind 0) and of the structure images (kind 1).
+  // Tank images of the particles (kind 0), of the structure images (kind 1)
+  // and of the ghosts (kind 3: seen like ghosts, no load).
   for (std::size_t q = 0; q < n + seeds.size(); ++q) {
     const bool seed = q >= n;
     const Seed* sd = seed ? &seeds[q - n] : nullptr;
@@ -380,10 +399,12 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     const Vec2 v0 = seed ? sd->v : vel_[q];
     const double rho0 = seed ? sd->rho : rho_for_pressure[q];
     const int src = seed ? sd->src : static_cast<int>(q);
-    const char kind = seed ? 1 : 0;
+    const char kind = seed ? sd->kind : 0;
+    const char image_kind = kind == 2 ? 3 : kind;
     const int wall = seed ? sd->wall : -1;
     const double eta = seed ? sd->eta : 0.0;
-    if (seed) push(p0.x(), p0.y(), v0.x(), v0.y(), rho0, src, kind, wall, eta);
+    const double m = seed ? sd->m : mass_[q];
+    if (seed) push(p0.x(), p0.y(), v0.x(), v0.y(), rho0, src, kind, wall, eta, m);
     const double x = p0.x(), y = p0.y();
     double mx[3], my[3];
     double sx[3], sy[3];
@@ -399,7 +420,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
         if (a == 0 && b == 0) continue;
         const double rho_g =
             hydrostatic_images ? continued_density(rho0, p0, Vec2(mx[a], my[b])) : rho0;
-        push(mx[a], my[b], sx[a] * v0.x(), sy[b] * v0.y(), rho_g, src, kind, wall, eta);
+        push(mx[a], my[b], sx[a] * v0.x(), sy[b] * v0.y(), rho_g, src, image_kind, wall, eta, m);
       }
     }
   }
@@ -435,7 +456,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     s_vx_[k] = all_vx_[a];
     s_vy_[k] = all_vy_[a];
     s_rho_[k] = rho;
-    s_m_[k] = mass_[src];
+    s_m_[k] = all_m_[a];
     s_prho2_[k] = eos_.pressure(rho) / (rho * rho);
     s_c_[k] = eos_.sound_speed(rho);
     s_src_[k] = src;
@@ -444,10 +465,18 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     s_wall_[k] = all_wall_[a];
     s_eta_[k] = all_eta_[a];
   }
+  if (ghosts) {
+    ghost_packed_.clear();
+    for (long k = 0; k < n_all; ++k)
+      if (s_kind_[k] >= 2) ghost_packed_.push_back(static_cast<int>(k));
+    extrapolate_ghost_pressures();
+  }
   t_search_ += seconds_since(t0);
 }
 
 bool FluidModel::pair_barred(double xi, double yi, double xj, double yj, int cell) const {
+  if (params_.structure_boundary == FluidParams::StructureBoundary::ghost)
+    return ghost_mode_pair_barred(xi, yi, xj, yj, cell);
   for (int b = block_barrier_start_[cell]; b < block_barrier_start_[cell + 1]; ++b) {
     const auto& bar = barriers_[block_barrier_list_[b]];
     if (segments_cross(xi, yi, xj, yj, bar.a, bar.b)) return true;
@@ -457,6 +486,7 @@ bool FluidModel::pair_barred(double xi, double yi, double xj, double yj, int cel
 
 bool FluidModel::pair_allowed(double xi, double yi, int cell, int k) const {
   if (s_kind_[k] == 0) return !pair_barred(xi, yi, s_x_[k], s_y_[k], cell);
+  if (s_kind_[k] >= 2) return ghost_visible(xi, yi, s_x_[k], s_y_[k], wall_face_[s_wall_[k]], cell);
   const Vec2& src = pos_[s_src_[k]];
   return !pair_barred(xi, yi, src.x(), src.y(), cell) && pair_barred(xi, yi, s_x_[k], s_y_[k], cell);
 }
@@ -605,7 +635,8 @@ void FluidModel::force_loop() {
                     const double diff = (rhoj - rhoi) + rho0_over_c02 * (bx * dx + by * dy);
                     dd = delta_hc0 * 2.0 * diff * fr * r2 / (r2 + eta2);
                   }
-                  const double wv = inv_rho_bar * w;  // XSPH, times m of the other
+                  // XSPH, times m of the other; not towards a ghost (free slip).
+                  const double wv = kBarriers && skind[k] >= 2 ? 0.0 : inv_rho_bar * w;
                   const double pax = -mj * gx, pay = -mj * gy;
                   ax += pax;
                   ay += pay;
@@ -620,7 +651,14 @@ void FluidModel::force_loop() {
                     xsph[j] += Vec2(mi * wv * dvx, mi * wv * dvy);
                     mu_out[j] = std::max(mu_out[j], mu);
                   }
-                  if (structure_image && wall_images) {
+                  if (structure_image && wall_images && skind[k] == 2) {
+                    // A ghost's share: the whole pair force, equal and opposite, at its foot.
+                    const int wall = s_wall_[k];
+                    const double eta = s_eta_[k];
+                    const Vec2 f(-mi * pax, -mi * pay);
+                    my_walls[2 * wall] += (1.0 - eta) * f;
+                    my_walls[2 * wall + 1] += eta * f;
+                  } else if (structure_image && wall_images && skind[k] == 1) {
                     // The wall's share: the normal component, equal and opposite,
                     // lumped at the ends of the edge the image was made across, at the
                     // source's foot. A free-slip wall takes no tangential load; the
@@ -686,7 +724,8 @@ void FluidModel::shepard_filter() {
   // rho_i = sum_j m_j W_ij / sum_j (m_j / rho_j) W_ij, self included, at the
   // final positions (the neighbour data are those of the last force pass).
   const long n = static_cast<long>(pos_.size());
-  for (std::size_t k = 0; k < n_all_; ++k) s_rho_[k] = rho_[s_src_[k]];
+  for (std::size_t k = 0; k < n_all_; ++k)
+    if (s_src_[k] >= 0) s_rho_[k] = rho_[s_src_[k]];  // ghosts keep their extrapolated density
   std::vector<double> out(pos_.size());
   const double sup2 = kernel_.support() * kernel_.support();
   const int nx = grid_.nx();

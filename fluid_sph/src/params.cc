@@ -83,9 +83,12 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
   p.wall_pressure = s.choice("wall_pressure", {"hydrostatic", "mirror"}, "hydrostatic") == "mirror"
                         ? FluidParams::WallPressure::mirror
                         : FluidParams::WallPressure::hydrostatic;
-  p.structure_boundary = s.choice("structure_boundary", {"mirror", "none"}, "mirror") == "none"
-                             ? FluidParams::StructureBoundary::none
-                             : FluidParams::StructureBoundary::mirror;
+  {
+    const std::string sb = s.choice("structure_boundary", {"mirror", "ghost", "none"}, "ghost");
+    p.structure_boundary = sb == "none"    ? FluidParams::StructureBoundary::none
+                           : sb == "ghost" ? FluidParams::StructureBoundary::ghost
+                                           : FluidParams::StructureBoundary::mirror;
+  }
 
   // Water: a list of rectangles, or {depth: H} for the whole tank floor.
   const ConfigNode water = s.child("water");

@@ -14,6 +14,7 @@
 // memory locality (ids() maps the current index to the original one).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -136,6 +137,17 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   /// a particle or tank image if no barrier lies between them; a structure
   /// image if i sees its source and the image lies behind a barrier from i.
   bool pair_allowed(double xi, double yi, int cell, int k) const;
+  // Ghost boundary (structure_boundary: ghost), structure_ghosts.cc.
+  void build_faces();              // faces, their adjacency and the ghost sites, once per outline
+  void place_ghosts();             // ghost positions and velocities from the current walls
+  /// Fluid pair rule with ghosts: blocked if the segment crosses one face only
+  /// (an end inside a structure) or two faces that do not meet at a vertex
+  /// (opposite sides of a plate); around a corner is allowed.
+  bool ghost_mode_pair_barred(double xi, double yi, double xj, double yj, int cell) const;
+  /// Whether the particle at (xi, yi) sees ghost `face`'s ghost at (xg, yg):
+  /// its line of sight enters the structure through that face first.
+  bool ghost_visible(double xi, double yi, double xg, double yg, int face, int cell) const;
+  void extrapolate_ghost_pressures();  // Adami et al. 2012, after packing
   [[noreturn]] void fail_particle(std::size_t i, const std::string& what, double t) const;
 
   FluidParams params_;
@@ -183,6 +195,23 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   std::vector<int> block_wall_start_, block_wall_list_;
   std::vector<seiche::coupling::BarrierLoad> wall_loads_;
   std::vector<Vec2> wall_buffer_;  // per thread: 2 loads per wall
+
+  // Ghost boundary: each wall's face (a chain of edges between corners), each
+  // barrier's (tank mirror copies keep their source's), the faces meeting
+  // each face at its ends, and the ghost sites in layers behind the faces.
+  std::vector<int> wall_face_, barrier_face_;
+  std::vector<std::array<int, 2>> face_adjacent_;
+  struct GhostSite {
+    int wall;       // edge it hangs from
+    double eta;     // foot on the edge (0..1)
+    double depth;   // behind the edge (m)
+    double volume;  // area it stands for (m^2 per m)
+  };
+  std::vector<GhostSite> ghost_sites_;
+  std::vector<Vec2> ghost_x_, ghost_v_;
+  std::size_t faces_for_walls_ = 0;  // walls_.size() the faces were built for
+  std::vector<int> ghost_packed_;     // packed indices of ghost entries
+  std::vector<double> all_m_;         // mass of each entry (ghosts: volume until extrapolated)
 
   double t_search_ = 0.0, t_force_ = 0.0;
   double a_max_ = 0.0, mu_max_ = 0.0;  // of the last force pass

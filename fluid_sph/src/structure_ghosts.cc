@@ -1,0 +1,219 @@
+// Ghost boundary for structures (fluid.structure_boundary: ghost).
+//
+// Each structure's outline is cut into faces (chains of edges between
+// corners, where the outline turns by more than 30 degrees). Behind every
+// face sit fixed ghost particles in layers half a spacing apart, moving with
+// its edges: ghost k of a face hangs at arclength (k + 1/2) ds along it, layer
+// l at depth (l + 1/2) dx behind the edge there, and stands for ds x dx of
+// structure. A particle sees a ghost if its line of sight enters the
+// structure through the ghost's face first, so at a convex corner the water
+// diagonally off the corner sees the ghosts of both faces, each where it
+// looks through that face, and the corner is filled once; beside a thin plate
+// the layers reach past its far face, and only the near side's water sees
+// them. The ghost's pressure is extrapolated from the water that sees it,
+// P_g = sum_f (P_f + rho_f b . (x_g - x_f)) W_gf / sum_f W_gf (Adami, Hu &
+// Adams 2012, J. Comput. Phys. 231, with the structure's own acceleration
+// left out), its density follows from the equation of state, its velocity is
+// the edge's (free slip: no viscous traction is modelled), and the full pair
+// force on it, equal and opposite, is the structure's load at the ghost's foot.
+//
+// Fluid pairs: a segment that crosses two faces meeting at a vertex goes
+// round a corner and is allowed (the ghosts fill only the structure, so a
+// particle above a plate's top face needs the water beside the plate below
+// the corner); one that crosses opposite faces of a plate, or a single face,
+// is barred.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "seiche/core/errors.h"
+#include "seiche/fluid/fluid_model.h"
+
+namespace seiche::fluid {
+
+namespace {
+
+// Where the segment p -> q meets the segment [a, b] (ends included), as the
+// parameter along p -> q in [0, 1]; -1 if they do not meet or are parallel.
+double crossing(double px, double py, double qx, double qy, const Vec2& a, const Vec2& b) {
+  const double fx = qx - px, fy = qy - py;
+  const double ex = b.x() - a.x(), ey = b.y() - a.y();
+  const double den = fx * ey - fy * ex;
+  if (den == 0.0) return -1.0;
+  const double wx = a.x() - px, wy = a.y() - py;
+  const double t = (wx * ey - wy * ex) / den;
+  const double u = (wx * fy - wy * fx) / den;
+  if (t < 0.0 || t > 1.0 || u < 0.0 || u > 1.0) return -1.0;
+  return t;
+}
+
+}  // namespace
+
+void FluidModel::build_faces() {
+  const std::size_t nw = walls_.size();
+  faces_for_walls_ = nw;
+  wall_face_.assign(nw, -1);
+  face_adjacent_.clear();
+  ghost_sites_.clear();
+  if (nw == 0) return;
+  const double dx = params_.dx;
+  // The edge of the same structure that starts where this one ends.
+  std::vector<int> next(nw, -1), prev(nw, -1);
+  for (std::size_t w = 0; w < nw; ++w) {
+    double best = 1e-3 * dx;
+    for (std::size_t v = 0; v < nw; ++v) {
+      if (v == w || walls_[v].structure != walls_[w].structure) continue;
+      const double d = (walls_[v].a - walls_[w].b).norm();
+      if (d <= best) best = d, next[w] = static_cast<int>(v);
+    }
+    if (next[w] >= 0) prev[next[w]] = static_cast<int>(w);
+  }
+  auto direction = [&](std::size_t w) {
+    const Vec2 e = walls_[w].b - walls_[w].a;
+    const double len = e.norm();
+    return len > 0.0 ? Vec2(e / len) : Vec2(Vec2::Zero());
+  };
+  const double cos_corner = std::cos(30.0 * M_PI / 180.0);
+  std::vector<char> corner_after(nw, 0);
+  for (std::size_t w = 0; w < nw; ++w)
+    corner_after[w] = next[w] < 0 || direction(w).dot(direction(static_cast<std::size_t>(next[w]))) < cos_corner;
+  std::vector<std::vector<int>> faces;
+  auto walk = [&](int w0, bool stop_at_corners) {
+    const int f = static_cast<int>(faces.size());
+    faces.emplace_back();
+    int v = w0;
+    while (v >= 0 && wall_face_[v] < 0) {
+      wall_face_[v] = f;
+      faces.back().push_back(v);
+      if (stop_at_corners && corner_after[v]) break;
+      v = next[v];
+    }
+  };
+  for (std::size_t w = 0; w < nw; ++w)
+    if (wall_face_[w] < 0 && (prev[w] < 0 || corner_after[prev[w]])) walk(static_cast<int>(w), true);
+  for (std::size_t w = 0; w < nw; ++w)  // outlines without corners: one face each
+    if (wall_face_[w] < 0) walk(static_cast<int>(w), false);
+  face_adjacent_.assign(faces.size(), {-1, -1});
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const int first = faces[f].front(), last = faces[f].back();
+    if (prev[first] >= 0) face_adjacent_[f][0] = wall_face_[prev[first]];
+    if (next[last] >= 0) face_adjacent_[f][1] = wall_face_[next[last]];
+  }
+
+  // Ghost sites. A face lying on a tank wall (a plate's clamped base on the
+  // floor) faces no water and gets none.
+  const int n_layers = static_cast<int>(std::ceil(kernel_.support() / dx - 1e-9));
+  const double tol = 1e-3 * dx;
+  for (const auto& face : faces) {
+    bool on_wall[4] = {true, true, true, true};
+    double length = 0.0;
+    for (int w : face) {
+      for (const Vec2* p : {&walls_[w].a, &walls_[w].b}) {
+        on_wall[0] = on_wall[0] && std::abs(p->x()) < tol;
+        on_wall[1] = on_wall[1] && std::abs(p->x() - tank_.length) < tol;
+        on_wall[2] = on_wall[2] && std::abs(p->y()) < tol;
+        on_wall[3] = on_wall[3] && std::abs(p->y() - tank_.height) < tol;
+      }
+      length += (walls_[w].b - walls_[w].a).norm();
+    }
+    if (on_wall[0] || on_wall[1] || on_wall[2] || on_wall[3] || length <= 0.0) continue;
+    const int n = std::max(1, static_cast<int>(std::lround(length / dx)));
+    const double ds = length / n;
+    std::size_t e = 0;
+    double start = 0.0;  // arclength at the start of face[e]
+    for (int k = 0; k < n; ++k) {
+      const double s = (k + 0.5) * ds;
+      double len = (walls_[face[e]].b - walls_[face[e]].a).norm();
+      while (s > start + len && e + 1 < face.size()) {
+        start += len;
+        ++e;
+        len = (walls_[face[e]].b - walls_[face[e]].a).norm();
+      }
+      const double eta = len > 0.0 ? std::clamp((s - start) / len, 0.0, 1.0) : 0.5;
+      for (int l = 0; l < n_layers; ++l) ghost_sites_.push_back({face[e], eta, (l + 0.5) * dx, ds * dx});
+    }
+  }
+}
+
+void FluidModel::place_ghosts() {
+  ghost_x_.resize(ghost_sites_.size());
+  ghost_v_.resize(ghost_sites_.size());
+  for (std::size_t g = 0; g < ghost_sites_.size(); ++g) {
+    const GhostSite& site = ghost_sites_[g];
+    const auto& bar = walls_[site.wall];
+    ghost_x_[g] = bar.a + site.eta * (bar.b - bar.a) - site.depth * wall_normal_[site.wall];
+    ghost_v_[g] = (1.0 - site.eta) * bar.va + site.eta * bar.vb;
+  }
+}
+
+bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double yj, int cell) const {
+  int faces[4];
+  int n = 0;
+  for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
+    const int b = block_barrier_list_[q];
+    if (crossing(xi, yi, xj, yj, barriers_[b].a, barriers_[b].b) < 0.0) continue;
+    const int f = barrier_face_[b];
+    if (std::find(faces, faces + n, f) != faces + n) continue;
+    if (n == 4) return true;
+    faces[n++] = f;
+  }
+  if (n == 0) return false;
+  if (n == 1) return true;
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (face_adjacent_[faces[a]][0] != faces[b] && face_adjacent_[faces[a]][1] != faces[b]) return true;
+  return false;
+}
+
+bool FluidModel::ghost_visible(double xi, double yi, double xg, double yg, int face, int cell) const {
+  double t_first = 2.0;
+  for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
+    const int b = block_barrier_list_[q];
+    const double t = crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b);
+    if (t >= 0.0) t_first = std::min(t_first, t);
+  }
+  if (t_first > 1.0) return false;
+  for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
+    const int b = block_barrier_list_[q];
+    if (barrier_face_[b] != face) continue;
+    const double t = crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b);
+    if (t >= 0.0 && t <= t_first + 1e-12) return true;
+  }
+  return false;
+}
+
+void FluidModel::extrapolate_ghost_pressures() {
+  const double sup2 = kernel_.support() * kernel_.support();
+  const Vec2 b = body_now_;
+  const double p_floor = -0.5 * eos_.stiffness();
+  const std::vector<int>& order = grid_.order();
+  const std::vector<int>& cell_of = grid_.cell_index();
+  const int nx = grid_.nx();
+  const long n_ghosts = static_cast<long>(ghost_packed_.size());
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long q = 0; q < n_ghosts; ++q) {
+    const int k = ghost_packed_[q];
+    const int cell = cell_of[order[k]];
+    const double xg = s_x_[k], yg = s_y_[k];
+    const int face = wall_face_[s_wall_[k]];
+    double num = 0.0, den = 0.0;
+    grid_.for_each_in_block(cell % nx, cell / nx, [&](int j) {
+      if (!s_real_[j]) return;
+      const double dx = xg - s_x_[j], dy = yg - s_y_[j];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= sup2) return;
+      if (!ghost_visible(s_x_[j], s_y_[j], xg, yg, face, cell)) return;
+      const double w = kernel_.value(std::sqrt(r2));
+      num += (eos_.pressure(s_rho_[j]) + s_rho_[j] * (b.x() * dx + b.y() * dy)) * w;
+      den += w;
+    });
+    const double p = den > 0.0 ? std::max(num / den, p_floor) : 0.0;
+    const double rho = eos_.density(p);
+    s_rho_[k] = rho;
+    s_m_[k] *= rho;  // held the ghost's volume
+    s_prho2_[k] = eos_.pressure(rho) / (rho * rho);
+    s_c_[k] = eos_.sound_speed(rho);
+  }
+}
+
+}  // namespace seiche::fluid
