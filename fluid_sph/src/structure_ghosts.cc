@@ -13,8 +13,9 @@
 // them. The ghost's pressure is extrapolated from the water that sees it,
 // P_g = sum_f (P_f + rho_f b . (x_g - x_f)) W_gf / sum_f W_gf (Adami, Hu &
 // Adams 2012, J. Comput. Phys. 231, with the structure's own acceleration
-// left out), its density follows from the equation of state, its velocity is
-// the edge's (free slip: no viscous traction is modelled), and the full pair
+// left out), its density follows from the equation of state, its velocity
+// has the edge's normal component and the water's (extrapolated the same way)
+// tangential one (free slip: no viscous traction is modelled), and the full pair
 // force on it, equal and opposite, is the structure's load at the ghost's foot.
 //
 // Fluid pairs: a segment that crosses two faces meeting at a vertex goes
@@ -196,7 +197,7 @@ void FluidModel::extrapolate_ghost_pressures() {
     const int cell = cell_of[order[k]];
     const double xg = s_x_[k], yg = s_y_[k];
     const int face = wall_face_[s_wall_[k]];
-    double num = 0.0, den = 0.0;
+    double num = 0.0, den = 0.0, vx = 0.0, vy = 0.0;
     grid_.for_each_in_block(cell % nx, cell / nx, [&](int j) {
       if (!s_real_[j]) return;
       const double dx = xg - s_x_[j], dy = yg - s_y_[j];
@@ -206,7 +207,19 @@ void FluidModel::extrapolate_ghost_pressures() {
       const double w = kernel_.value(std::sqrt(r2));
       num += (eos_.pressure(s_rho_[j]) + s_rho_[j] * (b.x() * dx + b.y() * dy)) * w;
       den += w;
+      vx += s_vx_[j] * w;
+      vy += s_vy_[j] * w;
     });
+    if (den > 0.0 && s_kind_[k] == 2) {
+      // Free slip: the water's tangential velocity, the wall's normal one,
+      // so the artificial viscosity acts on approach only, not as a friction.
+      const Vec2& n = wall_normal_[s_wall_[k]];
+      const Vec2 vw(s_vx_[k], s_vy_[k]);
+      const Vec2 vf(vx / den, vy / den);
+      const Vec2 vg = vf - (vf - vw).dot(n) * n;
+      s_vx_[k] = vg.x();
+      s_vy_[k] = vg.y();
+    }
     const double p = den > 0.0 ? std::max(num / den, p_floor) : 0.0;
     const double rho = eos_.density(p);
     s_rho_[k] = rho;

@@ -131,26 +131,24 @@ double cantilever_tip(double L, double EI, const std::function<double(double)>& 
 
 }  // namespace
 
-// The paper's tank and plate at rest (configs/submerged_plate_hydrostatic.yaml):
-// the plate must stay upright, the water push it equally from both sides and
-// nothing get into it. Vertically the water presses only on the plate's top
-// (its base is clamped to the floor, no water under it): F_y = -rho g (H - L) t,
-// printed beside the measured one but not asserted: the 3 mm top face is one
-// particle spacing wide at dx = 3 mm and its load is not resolved.
-//
-// NOT met as issue 4 states it: |tip x| < 0.1 mm. The plate wanders by about
-// 1 mm (0.96 mm here, 0.9 mm at dx = 1.5 mm, docs/coupler.md): it is soft
-// (1 mm of tip for 0.38 N/m spread evenly, 0.8 % of one face's load) and the
-// water next to it does not come to rest (kinetic energy 50-90 times the
-// plain tank's, also around a fixed rigid block of the same shape). The mean
-// water force balances to 0.02 % of one face. Until the lattice was fitted to
-// the faces this case passed only by mirror symmetry: its arithmetic was
-// exactly symmetric about the plate and the tip stayed at 0.0000 mm. Asserted:
-// the balance (1 %), no particle inside, and the tip within 2 mm.
+// The paper's tank and plate at rest (configs/submerged_plate_hydrostatic.yaml),
+// the plate moved off the centre to x = 0.14 m so that nothing about the scene
+// is mirror-symmetric (centred, the arithmetic is symmetric about the plate
+// and its tip stays at 1e-13 m whatever the water does): the plate must stay
+// upright (issue 4: |tip x| < 0.1 mm), the water push it equally from both
+// sides and nothing get into it. Vertically the water presses only on the
+// plate's top (its base is clamped to the floor, no water under it):
+// F_y = -rho g (H - L) t; the root then carries weight + top load, whose
+// effective part (minus the pressure at the root times the section) is the
+// buoyant weight (issue 4's "axial force close to the buoyant weight").
+// Measured (ghost boundary, 1 thread): max |tip x| 0.0034 mm over 0.5-1 s
+// (0.014 mm over 2 s), F_y -0.53 N/m against -0.59 N/m. With the mirror
+// images of before the tip wandered by 0.86 mm and F_y was -0.16 N/m: the
+// images left the plate's convex corners open (docs/coupler.md).
 TEST(PlateInWater, SubmergedPlateAtRestStaysUpright) {
   CoupledRun r;
   int inside_max = 0;
-  run_scene(r, "submerged_plate_hydrostatic.yaml", {}, 1.0, [&](double) {
+  run_scene(r, "submerged_plate_hydrostatic.yaml", {"solid.plates[0].base_center=[0.14,0.0]"}, 1.0, [&](double) {
     if (r.t.size() % 50 == 0) inside_max = std::max(inside_max, particles_inside(r));
   });
   const double tip = max_abs(r, "tip_displacement_x", 0.5);
@@ -161,13 +159,16 @@ TEST(PlateInWater, SubmergedPlateAtRestStaysUpright) {
   const double one_side = kRho * kG * (level * L - 0.5 * L * L);  // hydrostatic force on one face
   const double fy_top = -kRho * kG * (level - L) * th;
   const double weight = r.plate->mass() * kG;
-  std::printf("submerged plate at rest, dx 3 mm, 1 s: max |tip x| (0.5-1 s) %.4f mm; mean water force x %.4f N/m "
-              "(one face: %.2f N/m), y %.4f N/m (top-face hydrostatic %.4f N/m); root axial force weight + top "
-              "load %.3f N/m (buoyant weight %.3f N/m); level %.2f mm; particles inside the plate (max) %d\n",
-              1e3 * tip, fx, one_side, fy, fy_top, weight - fy, weight * (1.0 - kRho / 2000.0), 1e3 * level,
-              inside_max);
-  EXPECT_LT(tip, 2.0e-3);  // issue 4: 1e-4 (not met, above)
-  EXPECT_LT(std::abs(fx), 0.01 * one_side);
+  std::printf("submerged plate at rest, x = 0.14 m, dx 3 mm, 1 s: max |tip x| (0.5-1 s) %.4f mm; mean water force "
+              "x %.4f N/m (one face: %.2f N/m), y %.4f N/m (top-face hydrostatic %.4f N/m); root axial force weight "
+              "+ top load %.3f N/m (hydrostatic %.3f, effective: buoyant weight %.3f N/m); level %.2f mm; particles "
+              "inside the plate (max) %d\n",
+              1e3 * tip, fx, one_side, fy, fy_top, weight - fy, weight - fy_top, weight * (1.0 - kRho / 2000.0),
+              1e3 * level, inside_max);
+  EXPECT_LT(tip, 1.0e-4);
+  EXPECT_LT(std::abs(fx), 0.001 * one_side);
+  // The top face is one particle spacing wide at dx = 3 mm: its load within 20 %.
+  EXPECT_NEAR(fy, fy_top, 0.2 * std::abs(fy_top));
   EXPECT_EQ(inside_max, 0);
   EXPECT_EQ(particles_inside(r), 0);
 }
@@ -221,12 +222,15 @@ TEST(PlateInWater, SoftPlateBendsLikeACantileverUnderTheLevelDifference) {
 // longer than the dry plate's (the prestressed plate's first natural period).
 // The wet swing rides on the sloshing it starts and does not centre on zero
 // within 2 s, so the period is taken between successive maxima of the tip.
+// With the ghost boundary the swing after the first is small: the tip falls
+// from 5 mm to 1.76 mm at 0.28 s, rises to 2.39 mm at 0.56 s, 1.75 mm at
+// 1.18 s, 1.41 mm at 1.84 s (dx = 3 mm), so maxima 0.3 mm prominent count.
 TEST(PlateInWater, WetPeriodIsLongerThanDry) {
   CoupledRun r;
   run_scene(r, "wet_free_vibration.yaml", {}, 2.0);
   const double f_dry = r.plate->natural_frequencies(1).at(0);
   analysis::PeakOptions opt;
-  opt.min_prominence = 1.0e-3;  // m: skips the higher-mode ripple just after the release
+  opt.min_prominence = 2.0e-4;  // m: skips round-off wiggles, keeps the damped wet swing
   opt.min_separation = 0.1;     // s
   const auto peaks = analysis::find_peaks(r.t, r.s["tip_displacement_x"], opt);
   ASSERT_GE(peaks.size(), 2u) << "fewer than two swings of the wet plate in 2 s";
