@@ -35,8 +35,8 @@ namespace seiche::fluid {
 namespace {
 
 // Where the segment p -> q meets the segment [a, b] (ends included), as the
-// parameter along p -> q in [0, 1]; -1 if they do not meet or are parallel.
-double crossing(double px, double py, double qx, double qy, const Vec2& a, const Vec2& b) {
+// parameter along p -> q in [t_min, 1]; -1 if they do not meet or are parallel.
+double crossing(double px, double py, double qx, double qy, const Vec2& a, const Vec2& b, double t_min = 0.0) {
   const double fx = qx - px, fy = qy - py;
   const double ex = b.x() - a.x(), ey = b.y() - a.y();
   const double den = fx * ey - fy * ex;
@@ -44,8 +44,8 @@ double crossing(double px, double py, double qx, double qy, const Vec2& a, const
   const double wx = a.x() - px, wy = a.y() - py;
   const double t = (wx * ey - wy * ex) / den;
   const double u = (wx * fy - wy * fx) / den;
-  if (t < 0.0 || t > 1.0 || u < 0.0 || u > 1.0) return -1.0;
-  return t;
+  if (t < t_min || t > 1.0 || u < 0.0 || u > 1.0) return -1.0;
+  return std::max(t, 0.0);
 }
 
 }  // namespace
@@ -147,12 +147,22 @@ void FluidModel::place_ghosts() {
   }
 }
 
+// A particle the contact has just put back onto a face sits on it, or a
+// round-off inside (the final plate solve moves a face by nanometres): within
+// kOnFace dx of a face it counts as outside, so it keeps its partners and
+// ghosts. Without this it saw neither (every pair crossed one face) and its
+// density drifted: 843 kg/m^3 on the paper plate's face at dx = 1.5 mm.
+constexpr double kOnFace = 1e-3;
+
 bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double yj, int cell) const {
   int faces[4];
   int n = 0;
+  const double len = std::hypot(xj - xi, yj - yi);
+  const double t_end = len > 0.0 ? kOnFace * params_.dx / len : 0.0;
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
     const int b = block_barrier_list_[q];
-    if (crossing(xi, yi, xj, yj, barriers_[b].a, barriers_[b].b) < 0.0) continue;
+    const double t = crossing(xi, yi, xj, yj, barriers_[b].a, barriers_[b].b);
+    if (t < 0.0 || t < t_end || t > 1.0 - t_end) continue;  // not crossed, or an end on the face
     const int f = barrier_face_[b];
     if (std::find(faces, faces + n, f) != faces + n) continue;
     if (n == 4) return true;
@@ -168,16 +178,18 @@ bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double 
 
 bool FluidModel::ghost_visible(double xi, double yi, double xg, double yg, int face, int cell) const {
   double t_first = 2.0;
+  const double len = std::hypot(xg - xi, yg - yi);
+  const double t_min = len > 0.0 ? -kOnFace * params_.dx / len : 0.0;  // the particle on the face sees it
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
     const int b = block_barrier_list_[q];
-    const double t = crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b);
+    const double t = crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b, t_min);
     if (t >= 0.0) t_first = std::min(t_first, t);
   }
   if (t_first > 1.0) return false;
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
     const int b = block_barrier_list_[q];
     if (barrier_face_[b] != face) continue;
-    const double t = crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b);
+    const double t = crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b, t_min);
     if (t >= 0.0 && t <= t_first + 1e-12) return true;
   }
   return false;

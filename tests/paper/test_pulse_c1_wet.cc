@@ -44,14 +44,13 @@ constexpr double kRegressionUntil = 0.45;  // s
 constexpr double kRegressionTol = 0.02;
 // The largest |tip x| up to kCompareUntil (the pulse's first peak, 0.15 s)
 // at the paper's dx = 1.5 mm, and the tolerance for the 3 mm run. With the
-// lattice fitted to the plate's faces (no void beside them at the start,
-// docs/reproduction.md, section 4.8) the first peak is 9.91 / 11.08 /
-// 11.34 mm at 3 / 2 / 1.5 mm: a coarse-grid error of 1.44 mm (0.54 mm before,
-// when a void of one dx beside the faces at both 3 and 1.5 mm hid part of it);
-// the tolerance is 1.5 times that.
+// ghost boundary (session 5, docs/reproduction.md, section 4.9) the first peak
+// is 10.90 / 11.04 / 11.07 mm at 3 / 2 / 1.5 mm: a coarse-grid error of
+// 0.17 mm (1.44 mm with the mirror images of session 4, whose open corners
+// made the coarse run's water restless); the tolerance is 0.3 mm.
 constexpr double kCompareUntil = 0.3;             // s
-constexpr double kFullResolutionPeak = 0.011340;  // m
-constexpr double kCoarsePeakTol = 0.0022;         // m
+constexpr double kFullResolutionPeak = 0.011071;  // m
+constexpr double kCoarsePeakTol = 0.0003;         // m
 
 struct Series {
   std::vector<double> t, x, y;

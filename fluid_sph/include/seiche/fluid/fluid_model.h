@@ -95,6 +95,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   /// Image particles across structure boundaries in the last neighbour search
   /// (with their own tank-wall images).
   std::size_t n_structure_images() const { return n_structure_images_; }
+  /// Ghost sites behind the structures' faces (structure_boundary: ghost).
+  std::size_t n_structure_ghost_sites() const { return ghost_sites_.size(); }
   /// Particles reflected back after overshooting a wall by less than dx (see enforce_walls).
   std::int64_t n_wall_reflections() const { return n_reflections_; }
   StepLimits step_limits() const;

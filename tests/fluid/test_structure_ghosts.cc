@@ -1,0 +1,103 @@
+// Ghost boundary of structures (fluid.structure_boundary: ghost,
+// fluid_sph/src/structure_ghosts.cc): layout, the load of water at rest, and
+// the mirror images it replaced for comparison.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "fluid_test_util.h"
+
+using namespace seiche;
+using namespace seiche::fluid;
+
+namespace {
+
+std::vector<coupling::Barrier> outline_barriers(const std::vector<Vec2>& outline) {
+  std::vector<coupling::Barrier> b;
+  for (std::size_t k = 0; k < outline.size(); ++k) b.push_back({outline[k], outline[(k + 1) % outline.size()]});
+  return b;
+}
+
+std::vector<Vec2> rectangle(double x0, double y0, double w, double h) {
+  return {Vec2(x0, y0), Vec2(x0 + w, y0), Vec2(x0 + w, y0 + h), Vec2(x0, y0 + h)};
+}
+
+Vec2 total_load(const FluidModel& m) {
+  Vec2 f = Vec2::Zero();
+  for (const auto& l : m.barrier_loads()) f += l.fa + l.fb;
+  return f;
+}
+
+}  // namespace
+
+// The paper's plate (3 x 80 mm, base on the floor) at dx = 1.5 mm: faces are
+// cut at its four corners; each side gets round(80/1.5) = 53 sites, the top
+// round(3/1.5) = 2, three layers each (2h = 2.66 dx); the base lies on the
+// floor and gets none. Splitting the edges (as the plate's mesh does) changes nothing.
+TEST(FluidGhosts, SitesBehindEachFaceOfAPlate) {
+  FluidParams p = ftest::paper_tank(0.0015);
+  const auto plate = rectangle(0.1485, 0.0, 0.003, 0.08);
+  FluidModel m(p, ftest::paper_common(), {plate});
+  m.set_barriers(outline_barriers(plate));
+  EXPECT_EQ(m.n_structure_ghost_sites(), 3u * (53 + 53 + 2));
+  std::vector<Vec2> split;
+  for (std::size_t k = 0; k < plate.size(); ++k) {
+    const Vec2 a = plate[k], b = plate[(k + 1) % plate.size()];
+    for (int s = 0; s < 10; ++s) split.push_back(a + (s / 10.0) * (b - a));
+  }
+  FluidModel n(p, ftest::paper_common(), {plate});
+  n.set_barriers(outline_barriers(split));
+  EXPECT_EQ(n.n_structure_ghost_sites(), m.n_structure_ghost_sites());
+}
+
+// A 30 x 30 mm block held in the middle of water at rest: the water's load on
+// it is its buoyancy, rho g A = 8.83 N/m up, with no horizontal part. The
+// ghosts' pressures are extrapolated from the water, so the load comes from
+// the initial hydrostatic state alone (first force pass). Measured at dx =
+// 3 mm: (0.0000, 8.953) N/m, +1.4 %; with mirror images (0.175, 9.713) N/m.
+TEST(FluidGhosts, BlockAtRestCarriesItsBuoyancy) {
+  FluidParams p = ftest::paper_tank(0.003);
+  const auto block = rectangle(0.135, 0.035, 0.03, 0.03);
+  FluidModel m(p, ftest::paper_common(), {block});
+  m.set_barriers(outline_barriers(block));
+  const Vec2 f = total_load(m);
+  const double buoyancy = 1000.0 * 9.81 * 0.03 * 0.03;
+  std::printf("block at rest, dx 3 mm: load (%.4f, %.4f) N/m, buoyancy %.4f N/m\n", f.x(), f.y(), buoyancy);
+  EXPECT_NEAR(f.y(), buoyancy, 0.03 * buoyancy);
+  EXPECT_NEAR(f.x(), 0.0, 1e-9);
+  // The same block with mirror images: the load is the normal part of the
+  // image pairs only, and the corners are left open.
+  p.structure_boundary = FluidParams::StructureBoundary::mirror;
+  FluidModel mm(p, ftest::paper_common(), {block});
+  mm.set_barriers(outline_barriers(block));
+  std::printf("  with mirror images: (%.4f, %.4f) N/m\n", total_load(mm).x(), total_load(mm).y());
+}
+
+// Water at rest next to the convex corners of a submerged block: after one
+// force pass the particles near the corners accelerate far less with ghosts
+// than with mirror images (whose corners are holes in the wall), and less
+// than a third of gravity. Measured at dx = 3 mm: ghosts 1.71 m/s^2 (the
+// fitted lattice's spacing is not quite the ghosts'), mirror images 117 m/s^2.
+TEST(FluidGhosts, QuietNextToConvexCorners) {
+  FluidParams p = ftest::paper_tank(0.003);
+  const auto block = rectangle(0.1, 0.0, 0.1, 0.05);
+  auto largest_near_corners = [&](FluidParams::StructureBoundary sb) {
+    p.structure_boundary = sb;
+    FluidModel m(p, ftest::paper_common(), {block});
+    m.set_barriers(outline_barriers(block));
+    double a = 0.0;
+    for (std::size_t i = 0; i < m.n_particles(); ++i) {
+      const Vec2& x = m.positions()[i];
+      const double d = std::min((x - Vec2(0.1, 0.05)).norm(), (x - Vec2(0.2, 0.05)).norm());
+      if (d < 0.01) a = std::max(a, m.accelerations()[i].norm());  // gravity included: 0 at rest
+    }
+    return a;
+  };
+  const double ghost = largest_near_corners(FluidParams::StructureBoundary::ghost);
+  const double mirror = largest_near_corners(FluidParams::StructureBoundary::mirror);
+  std::printf("largest |dv/dt| within 10 mm of the corners at rest: ghosts %.3f m/s^2, mirror images %.3f m/s^2\n",
+              ghost, mirror);
+  EXPECT_LT(ghost, 0.3 * 9.81);
+  EXPECT_LT(ghost, 0.05 * mirror);
+}
