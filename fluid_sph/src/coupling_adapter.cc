@@ -1,6 +1,7 @@
 // The coupler's side of FluidModel: barriers that no kernel pair may cross,
-// and (structure_boundary: mirror) the walls whose image particles the
-// neighbour search adds (fluid_model.cc, add_structure_images).
+// and the walls whose ghost particles (structure_boundary: ghost,
+// structure_ghosts.cc) or image particles (mirror, fluid_model.cc,
+// build_neighbour_data) the neighbour search adds.
 // (Stepping hooks begin_step / correct / add_force / end_step live in
 // fluid_model.cc next to the integrator they are part of.)
 #include <algorithm>

@@ -205,7 +205,7 @@ void FluidModel::describe(std::ostream& os) const {
   os << "fluid (WCSPH)\n"
      << "  particles            " << pos_.size() << " (" << n_excluded_sites_
      << " lattice sites left out by structures; the paper has 13146 at dx = 1.5 mm)\n"
-     << "  mirror particles     " << n_ghosts() << "\n"
+     << "  images and ghosts    " << n_ghosts() << "\n"
      << std::setprecision(6)
      << "  mass                 " << total_mass() << " kg/m\n"
      << "  dx, h                " << params_.dx << " m, " << kernel_.h << " m (h/dx = " << params_.smoothing_ratio
@@ -223,6 +223,13 @@ void FluidModel::describe(std::ostream& os) const {
      << "  wall images          "
      << (params_.wall_pressure == FluidParams::WallPressure::hydrostatic ? "hydrostatic pressure" : "mirror pressure")
      << "\n"
+     << "  structure boundary   "
+     << (params_.structure_boundary == FluidParams::StructureBoundary::ghost    ? "ghost particles"
+         : params_.structure_boundary == FluidParams::StructureBoundary::mirror ? "mirror images"
+                                                                                 : "none (contact only)");
+  if (params_.structure_boundary == FluidParams::StructureBoundary::ghost && !face_adjacent_.empty())
+    os << " (" << ghost_sites_.size() << " sites; " << face_adjacent_.size() << " faces)";
+  os << "\n"
      << "  dt limits            CFL " << lim.cfl << " s, force " << lim.force << " s, viscous " << lim.viscous
      << " s (cfl = " << params_.cfl << ")\n"
      << "  threads              " << n_threads_ << "\n";
