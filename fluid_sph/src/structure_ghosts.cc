@@ -37,15 +37,19 @@ namespace {
 // Where the segment p -> q meets the segment [a, b] (ends included), as the
 // parameter along p -> q in [t_min, 1]; -1 if they do not meet or are parallel.
 double crossing(double px, double py, double qx, double qy, const Vec2& a, const Vec2& b, double t_min = 0.0) {
-  const double fx = qx - px, fy = qy - py;
+  // Orientation tests first (products only: most pairs cross nothing).
   const double ex = b.x() - a.x(), ey = b.y() - a.y();
-  const double den = fx * ey - fy * ex;
-  if (den == 0.0) return -1.0;
-  const double wx = a.x() - px, wy = a.y() - py;
-  const double t = (wx * ey - wy * ex) / den;
-  const double u = (wx * fy - wy * fx) / den;
-  if (t < t_min || t > 1.0 || u < 0.0 || u > 1.0) return -1.0;
-  return std::max(t, 0.0);
+  const double d1 = ex * (py - a.y()) - ey * (px - a.x());  // side of p (times |ab|)
+  const double d2 = ex * (qy - a.y()) - ey * (qx - a.x());  // side of q
+  const double d0 = t_min == 0.0 ? d1 : d1 + t_min * (d2 - d1);  // side of p + t_min (q - p)
+  if ((d0 > 0.0 && d2 > 0.0) || (d0 < 0.0 && d2 < 0.0)) return -1.0;
+  const double fx = qx - px, fy = qy - py;
+  const double d3 = fx * (a.y() - py) - fy * (a.x() - px);
+  const double d4 = fx * (b.y() - py) - fy * (b.x() - px);
+  if ((d3 > 0.0 && d4 > 0.0) || (d3 < 0.0 && d4 < 0.0)) return -1.0;
+  const double den = d1 - d2;
+  if (den == 0.0) return -1.0;  // parallel or collinear
+  return std::max(d1 / den, 0.0);
 }
 
 }  // namespace
@@ -177,22 +181,18 @@ bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double 
 }
 
 bool FluidModel::ghost_visible(double xi, double yi, double xg, double yg, int face, int cell) const {
-  double t_first = 2.0;
+  // Visible if the first crossing (ties within round-off) is through `face`.
   const double len = std::hypot(xg - xi, yg - yi);
   const double t_min = len > 0.0 ? -kOnFace * params_.dx / len : 0.0;  // the particle on the face sees it
+  double t_first = 2.0, t_face = 2.0;
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
     const int b = block_barrier_list_[q];
     const double t = crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b, t_min);
-    if (t >= 0.0) t_first = std::min(t_first, t);
+    if (t < 0.0) continue;
+    t_first = std::min(t_first, t);
+    if (barrier_face_[b] == face) t_face = std::min(t_face, t);
   }
-  if (t_first > 1.0) return false;
-  for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
-    const int b = block_barrier_list_[q];
-    if (barrier_face_[b] != face) continue;
-    const double t = crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b, t_min);
-    if (t >= 0.0 && t <= t_first + 1e-12) return true;
-  }
-  return false;
+  return t_face <= 1.0 && t_face <= t_first + 1e-12;
 }
 
 void FluidModel::extrapolate_ghost_pressures() {
