@@ -92,8 +92,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   const std::vector<int>& ids() const { return ids_; }
   std::size_t n_excluded_sites() const { return n_excluded_sites_; }
   std::size_t n_ghosts() const { return n_all_ - pos_.size(); }
-  /// Image particles across structure boundaries in the last neighbour search
-  /// (with their own tank-wall images).
+  /// Image particles across structure boundaries (mirror) or structure ghosts
+  /// (ghost) in the last neighbour search, with their own tank-wall images.
   std::size_t n_structure_images() const { return n_structure_images_; }
   /// Ghost sites behind the structures' faces (structure_boundary: ghost).
   std::size_t n_structure_ghost_sites() const { return ghost_sites_.size(); }
