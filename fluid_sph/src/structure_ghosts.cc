@@ -14,8 +14,8 @@
 // P_g = sum_f (P_f + rho_f b . (x_g - x_f)) W_gf / sum_f W_gf (Adami, Hu &
 // Adams 2012, J. Comput. Phys. 231, with the structure's own acceleration
 // left out), its density follows from the equation of state, its velocity
-// has the edge's normal component and the water's (extrapolated the same way)
-// tangential one (free slip: no viscous traction is modelled), and the full pair
+// is the water's (extrapolated the same way) with the normal part relative to
+// the edge reversed (free slip, Marrone et al. 2011), and the full pair
 // force on it, equal and opposite, is the structure's load at the ghost's foot.
 //
 // Fluid pairs: a segment that crosses two faces meeting at a vertex goes
@@ -223,12 +223,17 @@ void FluidModel::extrapolate_ghost_pressures() {
       vy += s_vy_[j] * w;
     });
     if (den > 0.0 && s_kind_[k] == 2) {
-      // Free slip: the water's tangential velocity, the wall's normal one,
-      // so the artificial viscosity acts on approach only, not as a friction.
+      // Free slip (Marrone et al. 2011): the water's velocity extrapolated to
+      // the ghost, its normal part relative to the wall reversed, as for a
+      // mirror image. The tangential part keeps the artificial viscosity from
+      // acting as a wall friction; the reversed normal part makes a particle
+      // approaching the face compress against the ghosts as against its own
+      // image (with the wall's normal velocity instead, about 8 times as many
+      // particles reached the plate and went to the invader block in C1 at 3 mm).
       const Vec2& n = wall_normal_[s_wall_[k]];
       const Vec2 vw(s_vx_[k], s_vy_[k]);
       const Vec2 vf(vx / den, vy / den);
-      const Vec2 vg = vf - (vf - vw).dot(n) * n;
+      const Vec2 vg = vf - 2.0 * (vf - vw).dot(n) * n;
       s_vx_[k] = vg.x();
       s_vy_[k] = vg.y();
     }

@@ -141,10 +141,9 @@ double cantilever_tip(double L, double EI, const std::function<double(double)>& 
 // F_y = -rho g (H - L) t; the root then carries weight + top load, whose
 // effective part (minus the pressure at the root times the section) is the
 // buoyant weight (issue 4's "axial force close to the buoyant weight").
-// Measured (ghost boundary, 1 thread): max |tip x| 0.0034 mm over 0.5-1 s
-// (0.014 mm over 2 s), F_y -0.53 N/m against -0.59 N/m. With the mirror
-// images of before the tip wandered by 0.86 mm and F_y was -0.16 N/m: the
-// images left the plate's convex corners open (docs/coupler.md).
+// Measured: docs/coupler.md ("The submerged plate at rest with the ghost
+// boundary"). With the mirror images of before the tip wandered by 0.86 mm
+// and F_y was -0.16 N/m: the images left the plate's convex corners open.
 TEST(PlateInWater, SubmergedPlateAtRestStaysUpright) {
   CoupledRun r;
   int inside_max = 0;
@@ -222,9 +221,10 @@ TEST(PlateInWater, SoftPlateBendsLikeACantileverUnderTheLevelDifference) {
 // longer than the dry plate's (the prestressed plate's first natural period).
 // The wet swing rides on the sloshing it starts and does not centre on zero
 // within 2 s, so the period is taken between successive maxima of the tip.
-// With the ghost boundary the swing after the first is small: the tip falls
-// from 5 mm to 1.76 mm at 0.28 s, rises to 2.39 mm at 0.56 s, 1.75 mm at
-// 1.18 s, 1.41 mm at 1.84 s (dx = 3 mm), so maxima 0.3 mm prominent count.
+// With the ghost boundary the swing after the first is small (session 5, dx =
+// 3 mm, first ghost velocity rule: the tip fell from 5 mm to 1.76 mm at
+// 0.28 s, rose to 2.39 mm at 0.56 s, 1.75 mm at 1.18 s, 1.41 mm at 1.84 s), so
+// maxima 0.2 mm prominent count.
 TEST(PlateInWater, WetPeriodIsLongerThanDry) {
   CoupledRun r;
   run_scene(r, "wet_free_vibration.yaml", {}, 2.0);

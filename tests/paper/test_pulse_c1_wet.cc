@@ -45,11 +45,11 @@ constexpr double kRegressionTol = 0.02;
 // The largest |tip x| up to kCompareUntil (the pulse's first peak, 0.15 s)
 // at the paper's dx = 1.5 mm, and the tolerance for the 3 mm run. With the
 // ghost boundary (session 5, docs/reproduction.md, section 4.9) the first peak
-// is 10.90 / 11.04 / 11.07 mm at 3 / 2 / 1.5 mm: a coarse-grid error of
-// 0.17 mm (1.44 mm with the mirror images of session 4, whose open corners
+// is 10.88 / 11.04 / 11.08 mm at 3 / 2 / 1.5 mm: a coarse-grid error of
+// 0.20 mm (1.44 mm with the mirror images of session 4, whose open corners
 // made the coarse run's water restless); the tolerance is 0.3 mm.
 constexpr double kCompareUntil = 0.3;             // s
-constexpr double kFullResolutionPeak = 0.011071;  // m
+constexpr double kFullResolutionPeak = 0.011079;  // m
 constexpr double kCoarsePeakTol = 0.0003;         // m
 
 struct Series {
