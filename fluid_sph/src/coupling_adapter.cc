@@ -81,7 +81,13 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
   };
   build_csr(barriers_, block_barrier_start_, block_barrier_list_);
   if (params_.structure_boundary != FluidParams::StructureBoundary::none) {
-    build_csr(walls_, block_wall_start_, block_wall_list_);
+    // Per cell the walls near it: only the mirror images look them up.
+    if (params_.structure_boundary == FluidParams::StructureBoundary::mirror) {
+      build_csr(walls_, block_wall_start_, block_wall_list_);
+    } else {
+      block_wall_start_.assign(static_cast<std::size_t>(nc) + 1, 0);
+      block_wall_list_.clear();
+    }
     // The loads of the last force pass stay readable until the next one
     // (the coupler sets the barriers again after accepting a step).
     if (wall_loads_.size() != walls_.size()) wall_loads_.assign(walls_.size(), {});

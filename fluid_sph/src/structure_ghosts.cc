@@ -217,7 +217,8 @@ void FluidModel::extrapolate_ghost_pressures() {
       if (r2 >= sup2) return;
       if (!ghost_visible(s_x_[j], s_y_[j], xg, yg, face, cell)) return;
       const double w = kernel_.value(std::sqrt(r2));
-      num += (eos_.pressure(s_rho_[j]) + s_rho_[j] * (b.x() * dx + b.y() * dy)) * w;
+      const double rho_j = s_rho_[j];
+      num += (s_prho2_[j] * rho_j * rho_j + rho_j * (b.x() * dx + b.y() * dy)) * w;  // P_j + rho_j b . r
       den += w;
       vx += s_vx_[j] * w;
       vy += s_vy_[j] * w;
