@@ -274,15 +274,20 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   all_wall_.assign(n, -1);
   all_eta_.assign(n, 0.0);
   all_m_.assign(mass_.begin(), mass_.end());
-  // Free-slip walls: a particle within the support of a wall gets a mirror
-  // image across it with the normal velocity reversed, tangential kept, same
-  // mass; near a corner also the image across both walls. The image's
+  // Tank walls: a particle within the support of a wall gets a mirror
+  // image across it with the normal velocity reversed, the tangential kept
+  // (free slip) or reversed (no slip), same mass; near a corner also the image across both walls. The image's
   // pressure is the particle's (`mirror`, as in the paper) or, by default,
   // continued with the body force, P_g = P_i + rho_i b . (x_g - x_i)
   // (`hydrostatic`): with equal pressures the wall pressure gradient vanishes
   // next to the wall, the first particle layer sinks and over-pressures the
   // floor by about 3 % at dx = 3 mm (docs/fluid.md).
   const bool hydrostatic_images = params_.wall_pressure == FluidParams::WallPressure::hydrostatic;
+  // No-slip walls (fluid.walls: no_slip): the tangential velocity is reversed
+  // too, so across one wall the image moves with -v; across both walls of a
+  // corner with +v (the odd extension of a velocity that vanishes on both).
+  const bool no_slip = params_.walls == FluidParams::Walls::no_slip;
+  const double t_sign = no_slip ? -1.0 : 1.0;
   const Vec2 body = body_(t);
   const double p_floor = -0.5 * eos_.stiffness();
   auto continued_density = [&](double rho, const Vec2& from, const Vec2& to) {
@@ -353,7 +358,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
         Seed sd;
         sd.x = p - 2.0 * b.s * nrm;
         if (!tank_.contains(sd.x)) continue;  // a structure next to a tank wall: its images would fold back
-        sd.v = vel_[i] - 2.0 * (vel_[i] - vw).dot(nrm) * nrm;
+        sd.v = no_slip ? Vec2(2.0 * vw - vel_[i]) : Vec2(vel_[i] - 2.0 * (vel_[i] - vw).dot(nrm) * nrm);
         sd.rho = hydrostatic_images ? continued_density(rho_for_pressure[i], p, sd.x) : rho_for_pressure[i];
         sd.src = static_cast<int>(i);
         sd.wall = b.wall;
@@ -409,7 +414,11 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
         if (a == 0 && b == 0) continue;
         const double rho_g =
             hydrostatic_images ? continued_density(rho0, p0, Vec2(mx[a], my[b])) : rho0;
-        push(mx[a], my[b], sx[a] * v0.x(), sy[b] * v0.y(), rho_g, src, image_kind, wall, eta, m);
+        // The tangential factor of a reflection across an x-wall acts on vy,
+        // that of a y-wall on vx.
+        const double fx = sx[a] * (sy[b] < 0.0 ? t_sign : 1.0);
+        const double fy = sy[b] * (sx[a] < 0.0 ? t_sign : 1.0);
+        push(mx[a], my[b], fx * v0.x(), fy * v0.y(), rho_g, src, image_kind, wall, eta, m);
       }
     }
   }

@@ -83,6 +83,8 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
   p.wall_pressure = s.choice("wall_pressure", {"hydrostatic", "mirror"}, "hydrostatic") == "mirror"
                         ? FluidParams::WallPressure::mirror
                         : FluidParams::WallPressure::hydrostatic;
+  p.walls = s.choice("walls", {"free_slip", "no_slip"}, "free_slip") == "no_slip" ? FluidParams::Walls::no_slip
+                                                                                  : FluidParams::Walls::free_slip;
   {
     const std::string sb = s.choice("structure_boundary", {"mirror", "ghost", "none"}, "ghost");
     p.structure_boundary = sb == "none"    ? FluidParams::StructureBoundary::none

@@ -234,7 +234,10 @@ void FluidModel::extrapolate_ghost_pressures() {
       const Vec2& n = wall_normal_[s_wall_[k]];
       const Vec2 vw(s_vx_[k], s_vy_[k]);
       const Vec2 vf(vx / den, vy / den);
-      const Vec2 vg = vf - 2.0 * (vf - vw).dot(n) * n;
+      // No slip (fluid.walls: no_slip): the whole relative velocity reversed,
+      // v_g = 2 v_w - v_f (Adami et al. 2012).
+      const Vec2 vg = params_.walls == FluidParams::Walls::no_slip ? Vec2(2.0 * vw - vf)
+                                                                   : Vec2(vf - 2.0 * (vf - vw).dot(n) * n);
       s_vx_[k] = vg.x();
       s_vy_[k] = vg.y();
     }

@@ -63,6 +63,13 @@ struct FluidParams {
   /// (the paper), `hydrostatic` = continued with the body force (default).
   enum class WallPressure { hydrostatic, mirror };
   WallPressure wall_pressure = WallPressure::hydrostatic;
+  /// Tangential condition of every wall the water sees (tank walls, and
+  /// structures under `mirror` or `ghost`): `free_slip` (default) reverses
+  /// only the normal velocity relative to the wall in the images and ghosts;
+  /// `no_slip` reverses the whole relative velocity, v_g = 2 v_w - v (Adami,
+  /// Hu & Adams 2012), so the viscous term acts as a wall friction.
+  enum class Walls { free_slip, no_slip };
+  Walls walls = Walls::free_slip;
   /// How the particles see a structure's boundary (plates, rigid walls) in
   /// their kernel sums. `mirror` (default): free-slip image particles across
   /// the nearest boundary edge, moving with the edge, pressure continued with
