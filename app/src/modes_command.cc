@@ -139,7 +139,7 @@ std::vector<int> flat(const std::vector<std::array<int, 4>>& q) {
 }
 
 void write_results(const ModesRequest& r, const Scene& scene, const solid::HydroelasticModes& hm,
-                   const solid::FrequencyResponse* resp) {
+                   const solid::FrequencyResponse* resp, const solid::ReleaseResponse* rel) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(r.output, ec);
@@ -226,6 +226,24 @@ void write_results(const ModesRequest& r, const Scene& scene, const solid::Hydro
     h5.attribute("/response", "sloshing_damping_ratio", r.sloshing_damping);
     h5.attribute("/response", "input", "harmonic table acceleration of unit amplitude along x; tank frame");
   }
+  if (rel) {
+    const std::size_t nt = rel->time.size();
+    h5.write("/release/time", rel->time, nt, 1, "s");
+    for (std::size_t q = 0; q < rel->names.size(); ++q) h5.write("/release/" + rel->names[q], rel->value[q], nt, 1, "m");
+    h5.write("/release/modal_amplitude", rel->modal_amplitude, rel->modal_amplitude.size(), 1, "m");
+    h5.attribute("/release", "sloshing_damping_ratio", r.sloshing_damping);
+    h5.attribute("/release", "input",
+                 "free vibration from the scene's released static shape, water at rest; displacements about the static state");
+    std::ofstream csv(r.output + "/release.csv");
+    csv << "time_s";
+    for (const auto& n : rel->names) csv << "," << n << "_m";
+    csv << "\n" << std::setprecision(10);
+    for (std::size_t i = 0; i < nt; ++i) {
+      csv << rel->time[i];
+      for (std::size_t q = 0; q < rel->names.size(); ++q) csv << "," << rel->value[q][i];
+      csv << "\n";
+    }
+  }
 }
 
 void plot_modes(const std::string& dir) {
@@ -238,7 +256,7 @@ void plot_modes(const std::string& dir) {
 
 bool is_modes_option(const std::string& flag) {
   return flag == "--count" || flag == "--response" || flag == "--sloshing-damping" || flag == "--cell-size" ||
-         flag == "--degree" || flag == "--surface" || flag == "--prestress";
+         flag == "--degree" || flag == "--surface" || flag == "--prestress" || flag == "--release";
 }
 
 bool parse_modes_option(const std::string& flag, const std::string& value, ModesRequest& r) {
@@ -269,6 +287,14 @@ bool parse_modes_option(const std::string& flag, const std::string& value, Modes
     if (r.f0 <= 0.0 || r.f1 < r.f0)
       throw InputError("--response: '" + value + "' needs 0 < F0 <= F1 (Hz)");
     r.response = true;
+  } else if (flag == "--release") {
+    const auto a = value.find(':');
+    if (a == std::string::npos) throw InputError("--release: '" + value + "' must be T_END:DT (s)");
+    r.release_end = parse_number(flag, value.substr(0, a));
+    r.release_dt = parse_number(flag, value.substr(a + 1));
+    if (r.release_end <= 0.0 || r.release_dt <= 0.0 || r.release_end / r.release_dt > 1e7)
+      throw InputError("--release: '" + value + "' needs T_END > 0, DT > 0 and at most 1e7 samples");
+    r.release = true;
   } else {
     return false;
   }
@@ -288,6 +314,7 @@ int run_modes(const ModesRequest& r) {
                                         : solid::ModesOptions::Prestress::buoyant;
   if (r.response && r.surface_potential_zero)
     throw InputError("--response needs the free surface (--surface free)");
+  if (r.release && r.surface_potential_zero) throw InputError("--release needs the free surface (--surface free)");
   const solid::HydroelasticModes hm(ms, o);
   const auto& z = hm.sizes();
   std::cout << "# seiche modes: scene '" << scene.common.name << "', linear potential flow ("
@@ -330,6 +357,9 @@ int run_modes(const ModesRequest& r) {
   std::unique_ptr<solid::FrequencyResponse> resp;
   if (r.response)
     resp = std::make_unique<solid::FrequencyResponse>(hm.response(r.f0, r.f1, r.n_frequencies, r.sloshing_damping));
+  std::unique_ptr<solid::ReleaseResponse> rel;
+  if (r.release)
+    rel = std::make_unique<solid::ReleaseResponse>(hm.release(r.release_end, r.release_dt, r.sloshing_damping));
   std::cout << std::setprecision(3) << "time: mesh and plates " << z.seconds_mesh << " s, added mass "
             << z.seconds_added_mass << " s, eigenproblem " << z.seconds_eigen << " s\n";
   if (resp) {
@@ -342,10 +372,18 @@ int run_modes(const ModesRequest& r) {
                 << resp->frequency[best] << " Hz\n";
     }
   }
+  if (rel && !rel->names.empty()) {
+    std::cout << "\nrelease: " << rel->names[0] << " carried by the lowest modes (m):";
+    const std::size_t shown = std::min<std::size_t>(rel->modal_amplitude.size(), hm.modes().size());
+    for (std::size_t k = 0; k < shown; ++k)
+      std::cout << " " << k + 1 << ": " << std::setprecision(4) << rel->modal_amplitude[k];
+    std::cout << "\n";
+  }
   if (!r.output.empty()) {
-    write_results(r, scene, hm, resp.get());
+    write_results(r, scene, hm, resp.get(), rel.get());
     plot_modes(r.output);
-    std::cout << "wrote " << r.output << "/modes.h5, modes.png" << (resp ? ", response.csv, response.png" : "") << "\n";
+    std::cout << "wrote " << r.output << "/modes.h5, modes.png" << (resp ? ", response.csv, response.png" : "")
+              << (rel ? ", release.csv" : "") << "\n";
   }
   return 0;
 }

@@ -1,5 +1,7 @@
 // Speed against error for the paper's tank: for dx = 3, 2, 1.5, 1 mm,
-//   - hydrostatic floor pressure (probe at x = 0.075 m, mean over t = 0.4 .. 0.6 s) against 981 Pa;
+//   - hydrostatic floor pressure (probe at x = 0.075 m, mean over t = 0.4 .. 0.6 s) against 981 Pa
+//     (rho0 g H) and against the weight of the water (total mass g / L, the
+//     masses include the hydrostatic compression);
 //   - first sloshing frequency (mode 1, A = 3 mm, alpha = 1 as in the paper,
 //     3 s, four periods) against 1.425 Hz, measured as FluidModel::finish does
 //     for a run (/meta/measured_sloshing_frequency: mean crossings of
@@ -7,7 +9,8 @@
 // with the wall time of each run. Prints a table and writes it to
 // <out>/run.h5 (/timeseries/dx etc., one row per dx) for tools/plot_fluid_accuracy.py.
 //
-//   fluid_accuracy [--out DIR] [--dx 3,2,1.5,1] [--threads N] [--sloshing-seconds 3]
+//   fluid_accuracy [--out DIR] [--dx 3,2,1.5,1] [--threads N] [--sloshing-seconds 3 (0: none)]
+//                  [--gradient-correction none|kernel]
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -70,11 +73,20 @@ int main(int argc, char** argv) {
   std::vector<double> dxs{3.0, 2.0, 1.5, 1.0};
   int threads = 0;
   double t_slosh = 3.0;
+  FluidParams::GradientCorrection correction = FluidParams{}.gradient_correction;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
     if (key == "--out") out = argv[a + 1];
     else if (key == "--threads") threads = std::atoi(argv[a + 1]);
     else if (key == "--sloshing-seconds") t_slosh = std::atof(argv[a + 1]);
+    else if (key == "--gradient-correction") {
+      const std::string v = argv[a + 1];
+      if (v != "none" && v != "kernel") {
+        std::fprintf(stderr, "--gradient-correction: none or kernel, not %s\n", v.c_str());
+        return 2;
+      }
+      correction = v == "kernel" ? FluidParams::GradientCorrection::kernel : FluidParams::GradientCorrection::none;
+    }
     else if (key == "--dx") {
       dxs.clear();
       std::stringstream ss(argv[a + 1]);
@@ -89,39 +101,48 @@ int main(int argc, char** argv) {
   common.tank.length = 0.30;
   common.tank.height = 0.25;
   RunWriter writer(out, "fluid_accuracy: paper tank, hydrostatic and free sloshing against dx\n");
-  std::printf("| dx (mm) | particles | floor pressure (Pa) | error | wall s (0.6 s) | f1 (Hz) | error | f1 spectral peak (Hz) | wall s (%.1f s) |\n",
+  std::printf("gradient correction: %s\n", correction == FluidParams::GradientCorrection::kernel ? "kernel" : "none");
+  std::printf("| dx (mm) | particles | floor pressure (Pa) | error | against the weight | wall s (0.6 s) | f1 (Hz) | error | f1 spectral peak (Hz) | wall s (%.1f s) |\n",
               t_slosh);
-  std::printf("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  std::printf("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   for (double dx_mm : dxs) {
     FluidParams p;
     p.dx = dx_mm * 1e-3;
     p.water = {{Vec2(0.0, 0.0), Vec2(0.30, 0.10)}};
     p.probes = {{"floor", Vec2(0.075, 0.0)}};
     p.threads = threads;
+    p.gradient_correction = correction;
     FluidModel still(p, common);
     Levels hs;
     const double wall_h = run(still, 0.6, 0.005, hs);
     const double p_floor = analysis::mean_over_window(hs.time, hs.floor, 0.4, 0.6);
 
-    p.perturbation_mode = 1;
-    p.perturbation_amplitude = 0.003;
-    FluidModel slosh(p, common);
-    Levels sl;
-    const double wall_s = run(slosh, t_slosh, 0.0025, sl);
-    Meta meta;
-    slosh.finish(meta, sl.time, {{"water_level_left", sl.left}});
-    const double f = meta.get("measured_sloshing_frequency");
-    const double f_dft = meta.get("measured_sloshing_frequency_dft");
+    const double weight = still.total_mass() * std::abs(common.body_force.gravity.y()) / common.tank.length;
+
+    double f = 0.0, f_dft = 0.0, wall_s = 0.0;
+    if (t_slosh > 0.0) {
+      p.perturbation_mode = 1;
+      p.perturbation_amplitude = 0.003;
+      FluidModel slosh(p, common);
+      Levels sl;
+      wall_s = run(slosh, t_slosh, 0.0025, sl);
+      Meta meta;
+      slosh.finish(meta, sl.time, {{"water_level_left", sl.left}});
+      f = meta.get("measured_sloshing_frequency");
+      f_dft = meta.get("measured_sloshing_frequency_dft");
+    }
 
     const double ep = 100.0 * (p_floor / 981.0 - 1.0), ef = 100.0 * (f / 1.425 - 1.0);
-    std::printf("| %.1f | %zu | %.1f | %+.2f %% | %.1f | %.4f | %+.2f %% | %.4f | %.1f |\n", dx_mm, still.n_particles(),
-                p_floor, ep, wall_h, f, ef, f_dft, wall_s);
+    const double ew = 100.0 * (p_floor / weight - 1.0);
+    std::printf("| %.1f | %zu | %.1f | %+.2f %% | %+.2f %% | %.1f | %.4f | %+.2f %% | %.4f | %.1f |\n", dx_mm,
+                still.n_particles(), p_floor, ep, ew, wall_h, f, ef, f_dft, wall_s);
     std::fflush(stdout);
     writer.begin_row(dx_mm * 1e-3);
     writer.put("dx", "m", dx_mm * 1e-3);
     writer.put("n_particles", "1", static_cast<double>(still.n_particles()));
     writer.put("floor_pressure", "Pa", p_floor);
     writer.put("floor_pressure_error", "%", ep);
+    writer.put("floor_pressure_error_against_weight", "%", ew);
     writer.put("wall_seconds_hydrostatic", "s", wall_h);
     writer.put("sloshing_frequency", "Hz", f);
     writer.put("sloshing_frequency_error", "%", ef);

@@ -14,7 +14,7 @@ tank: {length: 0.30, height: 0.25}
 gravity: [0, -9.81]
 output: {timeseries_interval: 0, snapshot_interval: 0.01}
 solid:
-  plane: strain
+  plane: strain   # the plate spans the tank's width: docs/solid.md, "Plane strain or plane stress"
   material: {model: saint_venant_kirchhoff, youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}
   integrator: {type: wilson_theta, theta: 1.42}
   damping: {ratio: 0.08, proportional_to: mass}

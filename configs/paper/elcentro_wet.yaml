@@ -23,7 +23,7 @@ excitation:
   baseline: polynomial
   baseline_order: 3
 solid:
-  plane: strain
+  plane: strain   # the plate spans the tank's width: docs/solid.md, "Plane strain or plane stress"
   material: {model: saint_venant_kirchhoff, youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}
   integrator: {type: wilson_theta, theta: 1.42}
   damping: {ratio: 0.08, proportional_to: mass}

@@ -100,7 +100,10 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
   any_barrier_ = !barriers_.empty();
   // Barriers act from the next force pass; before the first step that pass
   // is the initial one, which is redone so the first kick respects them too.
-  if (n_steps_ == 0 && !in_step_) compute_rates(time_);
+  if (n_steps_ == 0 && !in_step_) {
+    grad_L_.clear();  // the kernel gradient correction is gathered again, with the barriers
+    compute_rates(time_);
+  }
 }
 
 bool FluidModel::redo_final_pass(double t, double dt) {

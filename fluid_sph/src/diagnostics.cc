@@ -222,6 +222,10 @@ void FluidModel::describe(std::ostream& os) const {
      << " steps\n"
      << "  wall images          "
      << (params_.wall_pressure == FluidParams::WallPressure::hydrostatic ? "hydrostatic pressure" : "mirror pressure")
+     << ", " << (params_.walls == FluidParams::Walls::no_slip ? "no slip" : "free slip") << "\n"
+     << "  pressure gradient    "
+     << (params_.gradient_correction == FluidParams::GradientCorrection::kernel ? "kernel-corrected (Bonet & Lok)"
+                                                                               : "uncorrected (the paper)")
      << "\n"
      << "  structure boundary   "
      << (params_.structure_boundary == FluidParams::StructureBoundary::ghost    ? "ghost particles"

@@ -530,6 +530,10 @@ void FluidModel::force_loop() {
   const char* sreal = s_real_.data();
   const char* skind = s_kind_.data();
   const char* has_image = cell_has_image_.data();
+  const std::array<double, 4>* L =
+      params_.gradient_correction == FluidParams::GradientCorrection::kernel ? grad_L_.data() : nullptr;
+  if (L) grad_M_.resize(pos_.size());
+  std::array<double, 3>* moment = L ? grad_M_.data() : nullptr;
   Vec2* acc = acc_.data();
   Vec2* xsph = xsph_.data();
   double* drho_out = drho_.data();
@@ -549,6 +553,7 @@ void FluidModel::force_loop() {
       xsph[i].setZero();
       drho_out[i] = 0.0;
       mu_out[i] = 0.0;
+      if (moment) moment[i] = {0.0, 0.0, 0.0};
     }
     for (int colour = 0; colour < 2; ++colour) {
       // Round-robin bands: the water fills the lowest rows.
@@ -578,6 +583,7 @@ void FluidModel::force_loop() {
               const double vxi = svx[ki], vyi = svy[ki];
               const double rhoi = srho[ki], mi = sm[ki], pi_ = sp[ki], ci = sc[ki];
               double ax = 0.0, ay = 0.0, drho = 0.0, xx = 0.0, xy = 0.0, mu_max = 0.0;
+              double mxx = 0.0, mxy = 0.0, myy = 0.0;  // the gradient moment, when corrected
               for (int row = y0; row <= y1; ++row) {
                 int b = 0, e = 0;
                 grid_.row_slice(cx, row, b, e);
@@ -608,7 +614,18 @@ void FluidModel::force_loop() {
                   const double inv_rho_bar = 2.0 / (rhoi + rhoj);
                   const double dvx = vxi - svx[k], dvy = vyi - svy[k];
                   const double vr = dvx * dx + dvy * dy;
-                  const double cont = vr * fr;  // continuity, times m of the other
+                  // The gradient's direction: r_ij, or (L_i + L_j)/2 r_ij for two
+                  // particles and L_i r_ij with an image or ghost when corrected;
+                  // continuity and momentum share it, so the pair's pressure work
+                  // is the internal energy it changes (energy is conserved).
+                  double ex = dx, ey = dy;
+                  if (L) {
+                    const std::array<double, 4>& li = L[i];
+                    const std::array<double, 4>& lj = real ? L[ssrc[k]] : li;
+                    ex = 0.5 * ((li[0] + lj[0]) * dx + (li[1] + lj[1]) * dy);
+                    ey = 0.5 * ((li[2] + lj[2]) * dx + (li[3] + lj[3]) * dy);
+                  }
+                  const double cont = L ? (dvx * ex + dvy * ey) * fr : vr * fr;  // continuity, times m of the other
                   double pij = pi_ + sp[k];
                   double mu = 0.0;
                   if constexpr (kVisc == 0) {
@@ -619,7 +636,21 @@ void FluidModel::force_loop() {
                   }
                   const double fp = pij * fr;
                   // Momentum per mass of the other: -gx, -gy on i, +gx, +gy on j.
-                  double gx = fp * dx, gy = fp * dy;
+                  double gx = fp * ex, gy = fp * ey;
+                  if (L) {
+                    // The moment for the next pass's L.
+                    const double c = -fr / rhoj * mj;  // V_j (-dW/dr / r)
+                    mxx += c * dx * dx;
+                    mxy += c * dx * dy;
+                    myy += c * dy * dy;
+                    if (real) {
+                      std::array<double, 3>& mj3 = moment[ssrc[k]];
+                      const double ci = -fr / rhoi * mi;
+                      mj3[0] += ci * dx * dx;
+                      mj3[1] += ci * dx * dy;
+                      mj3[2] += ci * dy * dy;
+                    }
+                  }
                   if constexpr (kVisc == 1) {
                     const double fv = four_nu * fr * r2 * 0.5 * inv_rho_bar / (r2 + eta2);
                     gx -= fv * dvx;
@@ -673,6 +704,11 @@ void FluidModel::force_loop() {
                 }
               }
               acc[i] += Vec2(ax, ay);
+              if (moment) {
+                moment[i][0] += mxx;
+                moment[i][1] += mxy;
+                moment[i][2] += myy;
+              }
               drho_out[i] += drho;
               xsph[i] += Vec2(xx, xy);
               mu_out[i] = std::max(mu_out[i], mu_max);
@@ -698,6 +734,8 @@ void FluidModel::compute_rates(double t) {
   body_now_ = body_(t);
   build_neighbour_data(rho_eval_, t);
   const auto t0 = Clock::now();
+  const bool correct = params_.gradient_correction == FluidParams::GradientCorrection::kernel;
+  if (correct && grad_L_.size() != pos_.size()) gather_gradient_correction();
   const bool laminar = params_.viscosity.model == ViscosityParams::Model::laminar;
   if (any_barrier_) {
     laminar ? force_loop<true, 1>() : force_loop<true, 0>();
@@ -718,6 +756,52 @@ void FluidModel::compute_rates(double t) {
   t_force_ += seconds_since(t0);
 }
 
+// L_i = M_i^-1 with M_i = sum_j V_j (x_j - x_i) (x) grad W_ij over every
+// partner the force pass sees (images and ghosts included), V_j = m_j / rho_j:
+// then sum_j V_j (p_j - p_i) L_i grad W_ij is exact for a linear p. At the free
+// surface M_i lacks the missing half of the support; there (an eigenvalue of
+// M_i below 0.75, Marrone et al. 2010's interior bound) L_i = I.
+//
+// The force pass sums M_i beside the forces at no extra pair work, and the
+// next step uses its L_i (begin_step): a lag of one step, in which a particle
+// moves by about 1e-4 dx. Within a step L_i is fixed, so a redone final pass
+// (the coupler's load pass) is the pass it redoes. The first pass, and the
+// initial pass redone against new barriers, gather M_i on their own.
+namespace {
+std::array<double, 4> inverse_moment(double mxx, double mxy, double myy) {
+  const double mean = 0.5 * (mxx + myy), dev = std::hypot(0.5 * (mxx - myy), mxy);
+  const double det = mxx * myy - mxy * mxy;
+  if (mean - dev < 0.75 || det <= 0.0) return {1.0, 0.0, 0.0, 1.0};
+  return {myy / det, -mxy / det, -mxy / det, mxx / det};
+}
+}  // namespace
+
+void FluidModel::gather_gradient_correction() {
+  const long n = static_cast<long>(pos_.size());
+  grad_L_.resize(pos_.size());
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    double mxx = 0.0, mxy = 0.0, myy = 0.0;
+    for_each_partner(static_cast<std::size_t>(i), [&](int k, double dx, double dy, double r2) {
+      if (r2 == 0.0) return;
+      const double c = -s_m_[k] / s_rho_[k] * kernel_.derivative_over_r(std::sqrt(r2));
+      mxx += c * dx * dx;
+      mxy += c * dx * dy;
+      myy += c * dy * dy;
+    });
+    grad_L_[i] = inverse_moment(mxx, mxy, myy);
+  }
+}
+
+void FluidModel::update_gradient_correction() {
+  const long n = static_cast<long>(pos_.size());
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const std::array<double, 3>& m = grad_M_[i];
+    grad_L_[i] = inverse_moment(m[0], m[1], m[2]);
+  }
+}
+
 void FluidModel::shepard_filter() {
   // rho_i = sum_j m_j W_ij / sum_j (m_j / rho_j) W_ij, self included, at the
   // final positions (the neighbour data are those of the last force pass).
@@ -725,21 +809,10 @@ void FluidModel::shepard_filter() {
   for (std::size_t k = 0; k < n_all_; ++k)
     if (s_src_[k] >= 0) s_rho_[k] = rho_[s_src_[k]];  // ghosts keep their extrapolated density
   std::vector<double> out(pos_.size());
-  const double sup2 = kernel_.support() * kernel_.support();
-  const int nx = grid_.nx();
-  const std::vector<int>& cell_of = grid_.cell_index();
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
   for (long i = 0; i < n; ++i) {
-    const int cell = cell_of[i];
-    const int cx = cell % nx, cy = cell / nx;
-    const double xi = all_x_[i], yi = all_y_[i];
-    const bool check = any_barrier_ && block_barrier_start_[cell] != block_barrier_start_[cell + 1];
     double num = 0.0, den = 0.0;
-    grid_.for_each_in_block(cx, cy, [&](int k) {
-      const double dx = xi - s_x_[k], dy = yi - s_y_[k];
-      const double r2 = dx * dx + dy * dy;
-      if (r2 >= sup2) return;
-      if ((check || s_kind_[k]) && !pair_allowed(xi, yi, cell, k)) return;
+    for_each_partner(static_cast<std::size_t>(i), [&](int k, double, double, double r2) {
       const double w = kernel_.value(std::sqrt(r2));
       num += s_m_[k] * w;
       den += s_m_[k] / s_rho_[k] * w;
@@ -756,6 +829,8 @@ void FluidModel::begin_step(double t, double dt) {
   SEICHE_CHECK(!in_step_, "begin_step called twice without end_step");
   SEICHE_CHECK(dt > 0.0, "time step must be positive");
   if (params_.reorder_every > 0 && n_steps_ > 0 && n_steps_ % params_.reorder_every == 0) reorder_by_cell();
+  if (params_.gradient_correction == FluidParams::GradientCorrection::kernel && grad_M_.size() == pos_.size())
+    update_gradient_correction();
   const long n = static_cast<long>(pos_.size());
   rho_eval_.resize(pos_.size());
   pos_old_ = pos_;
@@ -832,6 +907,8 @@ void FluidModel::reorder_by_cell() {
   apply(drho_);
   apply(max_mu_);
   apply(ids_);
+  if (!grad_L_.empty()) apply(grad_L_);
+  if (!grad_M_.empty()) apply(grad_M_);
 }
 
 // ---------------------------------------------------------------------------

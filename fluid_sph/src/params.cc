@@ -85,6 +85,9 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
                         : FluidParams::WallPressure::hydrostatic;
   p.walls = s.choice("walls", {"free_slip", "no_slip"}, "free_slip") == "no_slip" ? FluidParams::Walls::no_slip
                                                                                   : FluidParams::Walls::free_slip;
+  p.gradient_correction = s.choice("gradient_correction", {"none", "kernel"}, "none") == "kernel"
+                              ? FluidParams::GradientCorrection::kernel
+                              : FluidParams::GradientCorrection::none;
   {
     const std::string sb = s.choice("structure_boundary", {"mirror", "ghost", "none"}, "ghost");
     p.structure_boundary = sb == "none"    ? FluidParams::StructureBoundary::none

@@ -215,6 +215,25 @@ struct HydroelasticModes::Impl {
   // Weights over q giving the surface elevation at x (linear between the two
   // nearest surface nodes), empty where there is no free surface.
   std::vector<std::pair<int, double>> level_weights(double x) const;
+  // What the response and the release report, as weights over q: each
+  // plate's tip x ("tip_x_<plate>"), then each gauge with a free surface
+  // ("level_<gauge>").
+  std::vector<std::pair<std::string, Vec>> observed() const {
+    std::vector<std::pair<std::string, Vec>> out;
+    for (std::size_t p = 0; p < lin.size(); ++p) {
+      Vec t = Vec::Zero(n_q);
+      t.segment(offset[p], lin[p].n) = lin[p].tip_x;
+      out.emplace_back("tip_x_" + summaries[p].name, t);
+    }
+    for (const auto& [name, x] : scene.gauges) {
+      const auto w = level_weights(x);
+      if (w.empty()) continue;
+      Vec t = Vec::Zero(n_q);
+      for (const auto& [j, wj] : w) t[j] += wj;
+      out.emplace_back("level_" + name, t);
+    }
+    return out;
+  }
 };
 
 void HydroelasticModes::Impl::build_plates() {
@@ -547,19 +566,9 @@ FrequencyResponse HydroelasticModes::response(double f0, double f1, int n, doubl
 
   FrequencyResponse r;
   std::vector<Vec> outputs;
-  for (std::size_t p = 0; p < m.lin.size(); ++p) {
-    Vec t = Vec::Zero(m.n_q);
-    t.segment(m.offset[p], m.lin[p].n) = m.lin[p].tip_x;
+  for (const auto& [name, t] : m.observed()) {
     outputs.push_back(m.Q.transpose() * t);
-    r.names.push_back("tip_x_" + m.summaries[p].name);
-  }
-  for (const auto& [name, x] : m.scene.gauges) {
-    const auto w = m.level_weights(x);
-    if (w.empty()) continue;
-    Vec t = Vec::Zero(m.n_q);
-    for (const auto& [j, wj] : w) t[j] += wj;
-    outputs.push_back(m.Q.transpose() * t);
-    r.names.push_back("level_" + name);
+    r.names.push_back(name);
   }
   r.value.assign(outputs.size(), {});
   using Cx = std::complex<double>;
@@ -575,6 +584,70 @@ FrequencyResponse HydroelasticModes::response(double f0, double f1, int n, doubl
     y.head(n_low) = A.partialPivLu().solve(gamma.head(n_low).cast<Cx>());
     for (int k = n_low; k < n_modes; ++k) y[k] = gamma[k] / Cx(m.lambda[k] - w * w, w * D_diag[k]);
     for (std::size_t o = 0; o < outputs.size(); ++o) r.value[o].push_back(outputs[o].cast<Cx>().dot(y));
+  }
+  return r;
+}
+
+ReleaseResponse HydroelasticModes::release(double t_end, double dt, double sloshing_damping) const {
+  const Impl& m = *impl_;
+  SEICHE_CHECK(t_end > 0.0 && dt > 0.0, "seiche modes: release needs t_end > 0 and dt > 0");
+  // The released shape: u0 = K^-1 f with the tip load f = P . (tip_x, tip_y)
+  // weights (the load at the tip node, by virtual work), P scaled so the
+  // linear tip deflection is the requested one.
+  Vec q0 = Vec::Zero(m.n_q);
+  bool released = false;
+  for (std::size_t p = 0; p < m.lin.size(); ++p) {
+    const PlateParams& pp = m.scene.solid.plates[p];
+    if (pp.release_tip_deflection == 0.0 && pp.release_tip_load.squaredNorm() == 0.0) continue;
+    released = true;
+    const LinearPlate& lp = m.lin[p];
+    Eigen::SimplicialLDLT<SpMat> ldlt(lp.K);
+    SEICHE_CHECK(ldlt.info() == Eigen::Success, "seiche modes: the plate's stiffness could not be factorised");
+    Vec u;
+    if (pp.release_tip_deflection != 0.0) {
+      u = ldlt.solve(Vec(lp.tip_x));
+      u *= pp.release_tip_deflection / lp.tip_x.dot(u);
+    } else {
+      u = ldlt.solve(Vec(pp.release_tip_load.x() * lp.tip_x + pp.release_tip_load.y() * lp.tip_y));
+    }
+    q0.segment(m.offset[p], lp.n) = u;
+  }
+  if (!released)
+    throw InputError("seiche modes --release: no plate of the scene has initial.release_tip_deflection or release_tip_load");
+  // Modal coordinates: Q is M-orthonormal, so y(0) = Q^T M q0. The full mass
+  // is rebuilt from the modes (M Q = Q^-T), M q0 = Q^-T (Q^+ q0): with the
+  // volume constraints q0 lies in the span of Q, so y(0) = Q^+ q0.
+  const Vec y0 = m.Q.completeOrthogonalDecomposition().solve(q0);
+  const int n_modes = static_cast<int>(m.lambda.size());
+  Vec zeta(n_modes);
+  for (int k = 0; k < n_modes; ++k) {
+    double d = 0.0;
+    for (std::size_t p = 0; p < m.lin.size(); ++p) {
+      const SpMat C = m.lin[p].alpha * m.lin[p].M + m.lin[p].beta * m.lin[p].K;
+      const Vec qk = m.Q.col(k).segment(m.offset[p], m.lin[p].n);
+      d += qk.dot(C * qk);
+    }
+    const double w = std::sqrt(m.lambda[k]);
+    zeta[k] = d / (2.0 * w) + sloshing_damping * (1.0 - m.strain_fraction[k]);
+  }
+  ReleaseResponse r;
+  std::vector<Vec> outputs;
+  for (const auto& [name, t] : m.observed()) {
+    outputs.push_back((m.Q.transpose() * t).cwiseProduct(y0));
+    r.names.push_back(name);
+  }
+  if (!outputs.empty()) r.modal_amplitude.assign(outputs[0].data(), outputs[0].data() + outputs[0].size());
+  const int n_t = static_cast<int>(std::floor(t_end / dt + 1e-9)) + 1;
+  r.value.assign(outputs.size(), std::vector<double>(n_t, 0.0));
+  for (int i = 0; i < n_t; ++i) {
+    const double t = i * dt;
+    r.time.push_back(t);
+    for (int k = 0; k < n_modes; ++k) {
+      const double w = std::sqrt(m.lambda[k]), z = std::min(zeta[k], 0.999999);
+      const double wd = w * std::sqrt(1.0 - z * z);
+      const double shape = std::exp(-z * w * t) * (std::cos(wd * t) + z / std::sqrt(1.0 - z * z) * std::sin(wd * t));
+      for (std::size_t o = 0; o < outputs.size(); ++o) r.value[o][i] += outputs[o][k] * shape;
+    }
   }
   return r;
 }

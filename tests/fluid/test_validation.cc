@@ -123,10 +123,16 @@ TEST(FluidValidation, DamBreakFreeSlipFrontMatchesPeerCode) {
 TEST(FluidValidation, DamBreakNoSlipFrontIsHeldBackByTheWall) {
   const FrontHistory h = dam_break_front(FluidParams::Walls::no_slip, 3.4);
   print_against_experiment(h, "no slip");
-  for (const auto& [T, Z] : kMartinMoyce)
-    if (T <= 1.22) EXPECT_NEAR(h.at(T), Z, 0.05 * Z) << "T = " << T;
-  for (const auto& [T, Z] : kPeerFreeSlip)
-    if (T >= 1.0) EXPECT_LT(h.at(T), 0.97 * Z) << "T = " << T;
+  for (const auto& [T, Z] : kMartinMoyce) {
+    if (T <= 1.22) {
+      EXPECT_NEAR(h.at(T), Z, 0.05 * Z) << "T = " << T;
+    }
+  }
+  for (const auto& [T, Z] : kPeerFreeSlip) {
+    if (T >= 1.0) {
+      EXPECT_LT(h.at(T), 0.97 * Z) << "T = " << T;
+    }
+  }
 }
 
 namespace {
@@ -168,6 +174,31 @@ TEST(FluidValidation, FreeSloshingPaperSettings) {
   RecordProperty("frequency_hz", std::to_string(r.frequency));
   RecordProperty("peak_ratio_per_cycle", std::to_string(r.peak_ratio));
   EXPECT_NEAR(r.frequency, 1.425, 0.02 * 1.425);
+}
+
+// fluid.gradient_correction: kernel (docs/fluid.md, "Why the gradient
+// correction"). The floor carries the weight of the water (its mass, which
+// includes the hydrostatic compression, times g over the length) within
+// 0.3 % (+0.04 % measured, against -1.47 % uncorrected), and the paper's
+// sloshing frequency comes within 0.5 % of linear theory (-0.19 % measured,
+// against +0.68 % uncorrected); 3 mm, as the tests above.
+TEST(FluidValidation, KernelCorrectionCarriesTheWeightAndSloshesAtTheLinearFrequency) {
+  FluidParams p = ftest::paper_tank(0.003);
+  p.gradient_correction = FluidParams::GradientCorrection::kernel;
+  {
+    FluidModel m(p, ftest::paper_common());
+    ftest::SeriesRecorder rec;
+    ftest::run(m, 0.6, rec, 0.005);
+    const double p_floor = window_mean(rec, "pressure_floor", 0.4, 0.6);
+    const double weight = m.total_mass() * 9.81 / 0.30;
+    std::printf("kernel correction, dx = 3 mm: floor pressure %.2f Pa, weight %.2f Pa (%+.2f %%)\n", p_floor, weight,
+                100.0 * (p_floor / weight - 1.0));
+    EXPECT_NEAR(p_floor, weight, 0.003 * weight);
+  }
+  const SloshResult r = free_sloshing(p, 3.0);
+  std::printf("kernel correction, alpha = 1, dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%; DFT %.4f), zeta = %.4f\n",
+              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.frequency_dft, r.damping_ratio);
+  EXPECT_NEAR(r.frequency, 1.425, 0.005 * 1.425);
 }
 
 TEST(FluidValidation, FreeSloshingLowDissipation) {

@@ -233,6 +233,52 @@ std::vector<double> assumed_modes_wet_frequencies(double E, double nu, double rh
 
 }  // namespace
 
+// The release history (seiche modes --release): the modal coordinates of the
+// released state must rebuild it (the tip starts at the requested deflection,
+// which fails if the state left the span of the modes, e.g. by violating the
+// volume constraint), the undamped motion keeps its modal amplitudes, and a
+// mass-proportional damping makes it decay.
+TEST(Modes, ReleaseStartsFromTheReleasedShapeAndDecaysWithDamping) {
+  ModesScene s = tank(0.30, 0.10);
+  s.solid = seiche::solid::testing::paper_params(4, 40, 1);
+  s.solid.damping.kind = DampingParams::Kind::none;
+  s.solid.plates[0].release_tip_deflection = 0.0005;
+  ModesOptions o;
+  o.count = 4;
+  auto late_amplitude = [](const ReleaseResponse& r) {  // largest |tip| after 2 s
+    double late = 0.0;
+    for (std::size_t i = 0; i < r.time.size(); ++i)
+      if (r.time[i] >= 2.0) late = std::max(late, std::abs(r.value[0][i]));
+    return late;
+  };
+  double undamped_late = 0.0;
+  {
+    const HydroelasticModes m(s, o);
+    const ReleaseResponse r = m.release(3.0, 0.001, 0.0);
+    ASSERT_EQ(r.names[0], "tip_x_" + s.solid.plates[0].name);
+    std::printf("release 0.5 mm: tip(0) = %.6f mm; modes 1, 2 carry %.4f, %.4f mm\n", r.value[0][0] * 1e3,
+                r.modal_amplitude[0] * 1e3, r.modal_amplitude[1] * 1e3);
+    EXPECT_NEAR(r.value[0][0], 0.0005, 1e-3 * 0.0005);
+    double sum = 0.0, largest = 0.0;
+    for (double a : r.modal_amplitude) sum += std::abs(a);
+    for (double x : r.value[0]) largest = std::max(largest, std::abs(x));
+    EXPECT_LE(largest, sum * (1.0 + 1e-9));
+    // The plate mode (mode 2, 1.97 Hz) carries most of the tip's motion.
+    EXPECT_GT(std::abs(r.modal_amplitude[1]), std::abs(r.modal_amplitude[0]));
+    undamped_late = late_amplitude(r);
+  }
+  s.solid.damping.kind = DampingParams::Kind::ratio_mass_only;
+  s.solid.damping.ratio = 0.08;
+  {
+    const HydroelasticModes m(s, o);
+    const ReleaseResponse r = m.release(3.0, 0.001, 0.05);
+    const double late = late_amplitude(r);
+    std::printf("largest |tip| after 2 s: undamped %.4f mm, damped %.4f mm\n", undamped_late * 1e3, late * 1e3);
+    EXPECT_NEAR(r.value[0][0], 0.0005, 1e-3 * 0.0005);
+    EXPECT_LT(late, 0.8 * undamped_late);
+  }
+}
+
 TEST(Modes, CantileverHoldingWaterMatchesAssumedModes) {
   // The paper's plate and material (plane strain, unstressed), water up to its tip on both sides.
   const double length = 0.30, H = 0.08, t = 0.003;

@@ -131,6 +131,10 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   template <bool kBarriers, int kVisc>
   void force_loop();
   void shepard_filter();
+  /// L_i of every real particle (fluid.gradient_correction: kernel): from a
+  /// gather pass after packing, or from the moments the last force pass summed.
+  void gather_gradient_correction();
+  void update_gradient_correction();
   void reorder_by_cell();
   void enforce_walls(double t);
   void check_state(double t) const;
@@ -139,6 +143,24 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   /// a particle or tank image if no barrier lies between them; a structure
   /// image if i sees its source and the image lies behind a barrier from i.
   bool pair_allowed(double xi, double yi, int cell, int k) const;
+  /// Calls fn(k, dx, dy, r2) for every packed entry k that real particle i
+  /// interacts with at the last neighbour search (r = x_i - x_k, r2 < (2h)^2;
+  /// i itself included, with r2 = 0): a gather, for the passes that are not
+  /// the force pass.
+  template <class Fn>
+  void for_each_partner(std::size_t i, Fn&& fn) const {
+    const int cell = grid_.cell_index()[i];
+    const double xi = all_x_[i], yi = all_y_[i];
+    const bool check = any_barrier_ && block_barrier_start_[cell] != block_barrier_start_[cell + 1];
+    const double sup2 = kernel_.support() * kernel_.support();
+    grid_.for_each_in_block(cell % grid_.nx(), cell / grid_.nx(), [&](int k) {
+      const double dx = xi - s_x_[k], dy = yi - s_y_[k];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= sup2) return;
+      if ((check || s_kind_[k]) && !pair_allowed(xi, yi, cell, k)) return;
+      fn(k, dx, dy, r2);
+    });
+  }
   // Ghost boundary (structure_boundary: ghost), structure_ghosts.cc.
   void build_faces();              // faces, their adjacency and the ghost sites, once per outline
   void place_ghosts();             // ghost positions and velocities from the current walls
@@ -185,6 +207,10 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   std::vector<int> all_wall_, s_wall_;
   std::vector<double> all_eta_, s_eta_;
   std::size_t n_structure_images_ = 0;
+  // Kernel gradient correction L_i (xx, xy, yx, yy) per real particle, and
+  // the moment M_i (xx, xy, yy) the force pass sums for the next; empty when off.
+  std::vector<std::array<double, 4>> grad_L_;
+  std::vector<std::array<double, 3>> grad_M_;
 
   // Barriers: segments, and per cell the barriers touching its block of neighbour cells (CSR).
   std::vector<seiche::coupling::Barrier> barriers_;

@@ -70,6 +70,18 @@ struct FluidParams {
   /// Hu & Adams 2012), so the viscous term acts as a wall friction.
   enum class Walls { free_slip, no_slip };
   Walls walls = Walls::free_slip;
+  /// Kernel gradient correction of the pressure and continuity terms.
+  /// `none` (default, the paper): the plain symmetric form, whose moment
+  /// sum_j V_j (x_j - x_i) (x) grad W_ij is 1.0145 I for the cubic spline at
+  /// h = 1.33 dx, so a column at rest settles with its pressure 1.4 % low and
+  /// the sloshing frequency drifts up as dx shrinks. `kernel`: grad W_ij
+  /// replaced in both by (L_i + L_j)/2 grad W_ij (so energy stays conserved)
+  /// with L_i the inverse of that moment (Bonet & Lok 1999); left out
+  /// (L_i = I) at particles whose moment has an eigenvalue below 0.75, the
+  /// free surface (Marrone et al. 2010). Not the default yet: it damps a
+  /// low-dissipation water's sloshing more (docs/fluid.md).
+  enum class GradientCorrection { none, kernel };
+  GradientCorrection gradient_correction = GradientCorrection::none;
   /// How the particles see a structure's boundary (plates, rigid walls) in
   /// their kernel sums. `mirror` (default): free-slip image particles across
   /// the nearest boundary edge, moving with the edge, pressure continued with

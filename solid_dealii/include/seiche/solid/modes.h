@@ -98,6 +98,16 @@ struct FrequencyResponse {
   std::vector<std::vector<std::complex<double>>> value;   ///< [quantity][frequency], m per m/s^2
 };
 
+/// Free vibration after a release: the plates start at rest in the static
+/// shape under the scene's release tip load (or the load that gives the
+/// release tip deflection), the water at rest with its surface flat.
+struct ReleaseResponse {
+  std::vector<double> time;                  ///< s
+  std::vector<std::string> names;            ///< "tip_x_<plate>", "level_<gauge>"
+  std::vector<std::vector<double>> value;    ///< [quantity][time], m, about the static state
+  std::vector<double> modal_amplitude;       ///< tip x of the first plate carried by each mode (m)
+};
+
 struct ModesSizes {
   int water_dofs = 0, water_cells = 0, plate_dofs = 0, surface_dofs = 0, unknowns = 0;
   double min_cell = 0.0, max_cell = 0.0;  ///< m
@@ -123,6 +133,13 @@ class HydroelasticModes {
   /// plates' Rayleigh damping and a modal damping ratio for the modes in
   /// proportion to their free-surface share of potential energy.
   FrequencyResponse response(double f0, double f1, int n, double sloshing_damping) const;
+  /// The free vibration after the scene's release (its plates'
+  /// `initial.release_tip_deflection` or `release_tip_load`), by modal
+  /// superposition over every mode, at times 0, dt, ..., t_end. Damping: each
+  /// mode's share of the plates' damping (the diagonal of Q^T C Q) plus the
+  /// sloshing ratio as in response(); the coupling of modes through the
+  /// damping is left out. Throws InputError if no plate is released.
+  ReleaseResponse release(double t_end, double dt, double sloshing_damping) const;
   /// Added mass (kg/m) of plate `plate` moving with the velocity field v(x)
   /// (per unit amplitude) on its wet faces, with phi = 0 on the still
   /// surface: rho * int phi dphi/dn ds.
