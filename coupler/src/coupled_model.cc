@@ -129,6 +129,8 @@ double CoupledModel::coupler_dt_limit() const {
   // overlap; keeping every relative displacement below a fraction of the wall
   // thickness keeps an invader nearer the face it entered than the opposite
   // one, so the "inside" fallback and the linearisation stay right.
+  // No structure (a coupling section beside water alone): no limit.
+  if (thickness_.empty()) return std::numeric_limits<double>::infinity();
   const double thin = *std::min_element(thickness_.begin(), thickness_.end());
   if (!std::isfinite(thin)) return std::numeric_limits<double>::infinity();
   double v_fluid = 0.0;

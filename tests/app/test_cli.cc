@@ -44,3 +44,20 @@ TEST(Cli, CheckPrintsResolvedSceneAndDerivedNumbers) {
   EXPECT_NE(r.out.find("end: 0.5"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("number of steps"), std::string::npos) << r.out;
 }
+
+// A coupling section beside water alone (no plate, no rigid wall): the
+// coupler has no structure to limit dt, and `check` must say so rather than
+// take the smallest of no thicknesses (it crashed, issue 13).
+TEST(Cli, CheckAcceptsACouplingSectionWithoutStructures) {
+  const auto dir = scratch("check_coupling_alone");
+  for (const char* coupling : {"coupling: {}\n", "coupling: {rigid_walls: []}\n", "coupling: {contact_passes: 3}\n"}) {
+    const std::string scene = seiche_test::write_scene(
+        dir, "scene.yaml",
+        std::string("name: water_alone\ntime: {end: 0.01}\ntank: {length: 0.3, height: 0.25}\n"
+                    "fluid: {dx: 0.005, threads: 1, water: {depth: 0.10}}\n") +
+            coupling);
+    const auto r = run_seiche("check " + scene, dir);
+    EXPECT_EQ(r.code, 0) << coupling << r.err;
+    EXPECT_NE(r.out.find("coupler dt limit now: inf"), std::string::npos) << coupling << r.out;
+  }
+}
