@@ -2,7 +2,7 @@
 """Rung 1 of the accuracy ladder: an SPH-FEM release against linear theory.
 
     /usr/bin/python3 benchmarks/ladder/release_compare.py MODES.h5 RUN.h5 [RUN2.h5 ...]
-        [--labels a,b] [--t1 3.0] [--modes 2] [--plot OUT.png]
+        [--labels a,b] [--t1 3.0] [--modes-fit 2] [--plot OUT.png]
 
 MODES.h5 is from `seiche modes SCENE --release T_END:DT --output DIR` (the
 free vibration after the scene's release, by modal superposition); each

@@ -645,10 +645,10 @@ void FluidModel::force_loop() {
                     myy += c * dy * dy;
                     if (real) {
                       std::array<double, 3>& mj3 = moment[ssrc[k]];
-                      const double ci = -fr / rhoi * mi;
-                      mj3[0] += ci * dx * dx;
-                      mj3[1] += ci * dx * dy;
-                      mj3[2] += ci * dy * dy;
+                      const double vi = -fr / rhoi * mi;  // V_i (-dW/dr / r)
+                      mj3[0] += vi * dx * dx;
+                      mj3[1] += vi * dx * dy;
+                      mj3[2] += vi * dy * dy;
                     }
                   }
                   if constexpr (kVisc == 1) {

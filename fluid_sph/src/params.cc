@@ -93,6 +93,11 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
     p.structure_boundary = sb == "none"    ? FluidParams::StructureBoundary::none
                            : sb == "ghost" ? FluidParams::StructureBoundary::ghost
                                            : FluidParams::StructureBoundary::mirror;
+    // The mirror images hand only the normal part of their force to the
+    // structure: a no-slip wall's friction would leave the water and reach
+    // nothing.
+    if (p.walls == FluidParams::Walls::no_slip && p.structure_boundary == FluidParams::StructureBoundary::mirror)
+      s.fail("walls", "no_slip needs structure_boundary: ghost (or none): the mirror images carry no tangential load to the structure");
   }
 
   // Water: a list of rectangles, or {depth: H} for the whole tank floor.

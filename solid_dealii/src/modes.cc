@@ -614,10 +614,19 @@ ReleaseResponse HydroelasticModes::release(double t_end, double dt, double slosh
   }
   if (!released)
     throw InputError("seiche modes --release: no plate of the scene has initial.release_tip_deflection or release_tip_load");
-  // Modal coordinates: Q is M-orthonormal, so y(0) = Q^T M q0. The full mass
-  // is rebuilt from the modes (M Q = Q^-T), M q0 = Q^-T (Q^+ q0): with the
-  // volume constraints q0 lies in the span of Q, so y(0) = Q^+ q0.
+  // Modal coordinates: the columns of Q span the states that keep every
+  // body of water's volume (q = Z r), so a released state in that span is
+  // Q y0 for exactly one y0, the least-squares solution. A plate inside one
+  // body of water moves as much water to one side as it takes from the
+  // other, so its released state is in the span with a flat surface; a plate
+  // that separates two bodies is not (its flat-surface state changes their
+  // volumes), and is refused rather than projected silently.
   const Vec y0 = m.Q.completeOrthogonalDecomposition().solve(q0);
+  const double miss = (m.Q * y0 - q0).norm() / q0.norm();
+  if (miss > 1e-3)
+    throw InputError("seiche modes --release: the released plates with a flat water surface change the volume of a "
+                     "body of water (relative residual " + std::to_string(miss) +
+                     "); --release handles plates inside one body of water");
   const int n_modes = static_cast<int>(m.lambda.size());
   Vec zeta(n_modes);
   for (int k = 0; k < n_modes; ++k) {
@@ -643,9 +652,17 @@ ReleaseResponse HydroelasticModes::release(double t_end, double dt, double slosh
     const double t = i * dt;
     r.time.push_back(t);
     for (int k = 0; k < n_modes; ++k) {
-      const double w = std::sqrt(m.lambda[k]), z = std::min(zeta[k], 0.999999);
-      const double wd = w * std::sqrt(1.0 - z * z);
-      const double shape = std::exp(-z * w * t) * (std::cos(wd * t) + z / std::sqrt(1.0 - z * z) * std::sin(wd * t));
+      const double w = std::sqrt(m.lambda[k]), z = zeta[k];
+      double shape;  // free decay from rest at unit displacement
+      if (z < 1.0) {
+        const double wd = w * std::sqrt(1.0 - z * z);
+        shape = std::exp(-z * w * t) * (std::cos(wd * t) + z * w / wd * std::sin(wd * t));
+      } else if (z == 1.0) {
+        shape = std::exp(-w * t) * (1.0 + w * t);
+      } else {  // overdamped: roots r1, r2 = -w (z -+ sqrt(z^2 - 1))
+        const double q = std::sqrt(z * z - 1.0), r1 = -w * (z - q), r2 = -w * (z + q);
+        shape = (r2 * std::exp(r1 * t) - r1 * std::exp(r2 * t)) / (r2 - r1);
+      }
       for (std::size_t o = 0; o < outputs.size(); ++o) r.value[o][i] += outputs[o][k] * shape;
     }
   }

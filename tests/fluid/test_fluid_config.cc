@@ -88,6 +88,14 @@ TEST(FluidConfig, RejectsBadSections) {
             "scene.yaml:4: fluid.probes[0].at: value [0.1, 0.3]: probe outside the tank [0, 0.3] x [0, 0.25]");
   EXPECT_EQ(error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.3}\n"),
             "scene.yaml:3: fluid.water.depth: value 0.3: out of range; allowed: numbers in (0, 0.25]");
+  const std::string slip =
+      error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  walls: no_slip\n  structure_boundary: mirror\n");
+  EXPECT_NE(slip.find("fluid.walls: value no_slip: no_slip needs structure_boundary: ghost"), std::string::npos)
+      << slip;
+  const std::string walls = error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  walls: sticky\n");
+  EXPECT_NE(walls.find("fluid.walls: value sticky"), std::string::npos) << walls;
+  const std::string grad = error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  gradient_correction: yes\n");
+  EXPECT_NE(grad.find("fluid.gradient_correction: value yes"), std::string::npos) << grad;
   const std::string dt = error_of("fluid:\n  dx: 0.003\n  water: {depth: 0.1}\n", 1e-3);
   EXPECT_EQ(dt.rfind("time.dt: value 0.001 exceeds the fluid's stable time step", 0), 0u) << dt;
 }

@@ -101,7 +101,7 @@ void print_against_experiment(const FrontHistory& h, const char* label) {
 // Free-slip walls against a peer code on the same column at the same dx:
 // DualSPHysics 5.4 with its modified dynamic boundary in free-slip mode and
 // alpha = 1 (docs/physics.md section 6). Within 3 % at T = 0.5 .. 3. The
-// inviscid front runs 7-9 % ahead of the experiment, whose floor has friction
+// inviscid front runs 7-12 % ahead of the experiment, whose floor has friction
 // (docs/fluid.md, "Walls").
 TEST(FluidValidation, DamBreakFreeSlipFrontMatchesPeerCode) {
   const FrontHistory h = dam_break_front(FluidParams::Walls::free_slip, 3.05);
@@ -114,7 +114,7 @@ TEST(FluidValidation, DamBreakFreeSlipFrontMatchesPeerCode) {
 }
 
 // No-slip walls (fluid.walls: no_slip), the paper's alpha = 1. The wall
-// friction of the artificial viscosity (nu = alpha h c0 / 8 = 2e-3 m^2/s
+// friction of the artificial viscosity (nu = alpha h c0 / 8 = 2.1e-3 m^2/s
 // here, 2 000 times water's) holds the front back: within 5 % of the
 // experiment while T <= 1.22, and behind the free-slip front at every later
 // T by more than the free-slip test's tolerance. Later it falls behind the
@@ -179,7 +179,7 @@ TEST(FluidValidation, FreeSloshingPaperSettings) {
 // fluid.gradient_correction: kernel (docs/fluid.md, "Why the gradient
 // correction"). The floor carries the weight of the water (its mass, which
 // includes the hydrostatic compression, times g over the length) within
-// 0.3 % (+0.04 % measured, against -1.47 % uncorrected), and the paper's
+// 0.3 % (+0.04 % measured, against -1.33 % uncorrected at this dx), and the paper's
 // sloshing frequency comes within 0.5 % of linear theory (-0.19 % measured,
 // against +0.68 % uncorrected); 3 mm, as the tests above.
 TEST(FluidValidation, KernelCorrectionCarriesTheWeightAndSloshesAtTheLinearFrequency) {

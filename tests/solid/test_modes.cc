@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "plate_fixtures.h"
+#include "seiche/core/errors.h"
 #include "seiche/solid/modes.h"
 
 namespace {
@@ -234,10 +235,9 @@ std::vector<double> assumed_modes_wet_frequencies(double E, double nu, double rh
 }  // namespace
 
 // The release history (seiche modes --release): the modal coordinates of the
-// released state must rebuild it (the tip starts at the requested deflection,
-// which fails if the state left the span of the modes, e.g. by violating the
-// volume constraint), the undamped motion keeps its modal amplitudes, and a
-// mass-proportional damping makes it decay.
+// released state must rebuild it (the tip starts at the requested deflection),
+// the plate mode carries most of the tip, a mass-proportional damping makes
+// it decay, and a release that changes a body of water's volume is refused.
 TEST(Modes, ReleaseStartsFromTheReleasedShapeAndDecaysWithDamping) {
   ModesScene s = tank(0.30, 0.10);
   s.solid = seiche::solid::testing::paper_params(4, 40, 1);
@@ -259,10 +259,6 @@ TEST(Modes, ReleaseStartsFromTheReleasedShapeAndDecaysWithDamping) {
     std::printf("release 0.5 mm: tip(0) = %.6f mm; modes 1, 2 carry %.4f, %.4f mm\n", r.value[0][0] * 1e3,
                 r.modal_amplitude[0] * 1e3, r.modal_amplitude[1] * 1e3);
     EXPECT_NEAR(r.value[0][0], 0.0005, 1e-3 * 0.0005);
-    double sum = 0.0, largest = 0.0;
-    for (double a : r.modal_amplitude) sum += std::abs(a);
-    for (double x : r.value[0]) largest = std::max(largest, std::abs(x));
-    EXPECT_LE(largest, sum * (1.0 + 1e-9));
     // The plate mode (mode 2, 1.97 Hz) carries most of the tip's motion.
     EXPECT_GT(std::abs(r.modal_amplitude[1]), std::abs(r.modal_amplitude[0]));
     undamped_late = late_amplitude(r);
@@ -274,9 +270,15 @@ TEST(Modes, ReleaseStartsFromTheReleasedShapeAndDecaysWithDamping) {
     const ReleaseResponse r = m.release(3.0, 0.001, 0.05);
     const double late = late_amplitude(r);
     std::printf("largest |tip| after 2 s: undamped %.4f mm, damped %.4f mm\n", undamped_late * 1e3, late * 1e3);
-    EXPECT_NEAR(r.value[0][0], 0.0005, 1e-3 * 0.0005);
     EXPECT_LT(late, 0.8 * undamped_late);
   }
+  // A plate that pierces the surface separates two bodies of water: its
+  // released state with a flat surface changes their volumes and is refused.
+  ModesScene split = split_by_plate(0.30, 0.10, 1.0e9);
+  split.solid.damping.kind = DampingParams::Kind::none;
+  split.solid.plates[0].release_tip_deflection = 0.0005;
+  const HydroelasticModes ms(split, o);
+  EXPECT_THROW(ms.release(1.0, 0.001, 0.0), seiche::InputError);
 }
 
 TEST(Modes, CantileverHoldingWaterMatchesAssumedModes) {

@@ -70,7 +70,8 @@ struct FluidParams {
   /// Hu & Adams 2012), so the viscous term acts as a wall friction.
   enum class Walls { free_slip, no_slip };
   Walls walls = Walls::free_slip;
-  /// Kernel gradient correction of the pressure and continuity terms.
+  /// Kernel gradient correction of the pressure (with the artificial
+  /// viscosity, which shares its term) and continuity terms.
   /// `none` (default, the paper): the plain symmetric form, whose moment
   /// sum_j V_j (x_j - x_i) (x) grad W_ij is 1.0145 I for the cubic spline at
   /// h = 1.33 dx, so a column at rest settles with its pressure 1.4 % low and
