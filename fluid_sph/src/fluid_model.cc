@@ -147,10 +147,15 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
   const double g = std::max(0.0, -body_.gravity.y());
   // Structures that are axis-aligned rectangles (upright plates) get the
   // lattice fitted to their faces: the water is cut into vertical strips at
-  // their vertical faces and, in a strip a structure spans, into intervals at
-  // its horizontal faces; each piece has a whole number of cells of about dx.
-  // So every face has its first particles dx/2 away, as a tank wall has,
-  // instead of a gap of up to one dx that the water falls into at the start.
+  // their vertical faces and into layers at their horizontal faces, the
+  // same layers in every strip, so the rows run straight across the box and
+  // meet beside a plate's top as they do in open water; in a strip a
+  // structure spans, the layers it covers stay empty. Each piece has a whole
+  // number of cells of about dx. So every face has its first particles dx/2
+  // away, as a tank wall has, instead of a gap of up to one dx that the water
+  // falls into at the start. A face closer than dx/2 to the box's top or
+  // bottom or to another cut cuts only the strip it bounds (the sliver beside
+  // it stays empty there and nowhere else).
   const double tol = 1e-3 * dx;
   std::vector<std::pair<Vec2, Vec2>> boxes;
   for (const auto& poly : structures) {
@@ -161,10 +166,26 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
     const Vec2 size = box.hi - box.lo;
     const std::size_t n_before = pos_.size();
     std::vector<double> x_cuts;
-    for (const auto& b : boxes) x_cuts.insert(x_cuts.end(), {b.first.x(), b.second.x()});
+    std::vector<double> y_cuts;
+    for (const auto& b : boxes) {
+      x_cuts.insert(x_cuts.end(), {b.first.x(), b.second.x()});
+      if (b.second.x() <= box.lo.x() + tol || b.first.x() >= box.hi.x() - tol) continue;
+      y_cuts.insert(y_cuts.end(), {b.first.y(), b.second.y()});
+    }
+    std::sort(y_cuts.begin(), y_cuts.end());
+    std::vector<double> layer_cuts;
+    for (double c : y_cuts) {
+      const double below = layer_cuts.empty() ? box.lo.y() : layer_cuts.back();
+      if (c - below >= 0.5 * dx && box.hi.y() - c >= 0.5 * dx) layer_cuts.push_back(c);
+    }
+    const auto layers = split_interval(box.lo.y(), box.hi.y(), layer_cuts, tol);
+    auto cells = [dx](double a, double b) { return std::max(1, static_cast<int>(std::lround((b - a) / dx))); };
+    long rows_in_layers = 0;
+    for (const auto& [y0, y1] : layers) rows_in_layers += cells(y0, y1);
+    long plain = 0;  // the sites of the fitted lattice without the structures
     for (const auto& [x0, x1] : split_interval(box.lo.x(), box.hi.x(), x_cuts, tol)) {
-      // The strip's rows: the box's height less what structures spanning the strip cover.
-      std::vector<std::pair<double, double>> rows{{box.lo.y(), box.hi.y()}};
+      // The strip's rows: the box's layers less what structures spanning the strip cover.
+      std::vector<std::pair<double, double>> rows = layers;
       for (const auto& b : boxes) {
         if (b.first.x() > x0 + tol || b.second.x() < x1 - tol) continue;
         std::vector<std::pair<double, double>> left;
@@ -183,11 +204,12 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
       // thinner than dx/2 (a plate next to a tank wall, a top just under the
       // surface) stays empty rather than hold squeezed particles.
       if (x1 - x0 < 0.5 * dx) continue;
-      const int nx = std::max(1, static_cast<int>(std::lround((x1 - x0) / dx)));
+      const int nx = cells(x0, x1);
       const double sx = (x1 - x0) / nx;
+      plain += nx * rows_in_layers;
       for (const auto& [y0, y1] : rows) {
         if (y1 - y0 < 0.5 * dx) continue;
-        const int ny = std::max(1, static_cast<int>(std::lround((y1 - y0) / dx)));
+        const int ny = cells(y0, y1);
         const double sy = (y1 - y0) / ny;
         for (int j = 0; j < ny; ++j) {
           for (int i = 0; i < nx; ++i) {
@@ -209,8 +231,7 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
         }
       }
     }
-    // Left out: the sites of the box's plain lattice the structures took.
-    const long plain = std::lround(size.x() / dx) * std::lround(size.y() / dx);
+    // Left out: the sites of the box's fitted lattice the structures took.
     const long made = static_cast<long>(pos_.size() - n_before);
     if (plain > made) n_excluded_sites_ += static_cast<std::size_t>(plain - made);
   }

@@ -39,7 +39,7 @@ TEST(FluidModel, StructuresLeaveOutLatticeSites) {
       {Vec2(0.1485, 0.0), Vec2(0.1515, 0.0), Vec2(0.1515, 0.08), Vec2(0.1485, 0.08)}};
   FluidModel m(ftest::paper_tank(0.0015), ftest::paper_common(), plate);
   EXPECT_GT(m.n_excluded_sites(), 0u);
-  EXPECT_EQ(m.n_particles() + m.n_excluded_sites(), 200u * 67u);
+  EXPECT_EQ(m.n_particles() + m.n_excluded_sites(), 200u * (53u + 13u));  // rows 1.509 mm below the top, 1.538 above
   for (const Vec2& p : m.positions()) {
     const bool inside = p.x() > 0.1485 - 0.00075 && p.x() < 0.1515 + 0.00075 && p.y() < 0.08 + 0.00075;
     ASSERT_FALSE(inside) << p.transpose();
@@ -71,6 +71,19 @@ TEST(FluidModel, LatticeFitsAnUprightPlatesFaces) {
         }
       }
       const std::string where = "dx " + std::to_string(dx) + ", plate at x " + std::to_string(xc);
+      // The rows run straight across the box: every row above the plate's top
+      // continues beside it, so the lattice has no seam at the top's corners.
+      std::vector<double> rows_beside, rows_above;
+      for (const Vec2& p : m.positions()) {
+        if (p.x() < xl) rows_beside.push_back(p.y());
+        if (p.x() > xl && p.x() < xr) rows_above.push_back(p.y());
+      }
+      std::sort(rows_beside.begin(), rows_beside.end());
+      ASSERT_FALSE(rows_above.empty()) << where;
+      for (double y : rows_above) {
+        const auto it = std::lower_bound(rows_beside.begin(), rows_beside.end(), y - 1e-9);
+        ASSERT_TRUE(it != rows_beside.end() && std::abs(*it - y) < 1e-9) << where << ": row at y " << y;
+      }
       // Half the fitted spacing: each piece holds a whole number n of cells, so
       // the spacing differs from dx by at most dx / (2 n) (n = 7 above the top
       // at dx = 3 mm: 2.86 mm).
