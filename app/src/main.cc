@@ -19,8 +19,12 @@ const char* kUsage =
     "seiche " SEICHE_VERSION " - SPH water coupled to a deal.II plate through contact mechanics\n"
     "\n"
     "usage:\n"
-    "  seiche run SCENE.yaml --output DIR [--set key.path=value ...] [--quiet]\n"
-    "      run the scene; writes DIR/run.h5 and XDMF sidecars for field snapshots\n"
+    "  seiche run SCENE.yaml --output DIR [--set key.path=value ...] [--quiet] [--overwrite]\n"
+    "      run the scene; writes DIR/run.h5 and XDMF sidecars for field snapshots.\n"
+    "      A folder that holds a run is refused unless --overwrite; one that another\n"
+    "      run writes to is always refused. Ctrl-C (SIGINT) or SIGTERM ends the step,\n"
+    "      writes everything with status 'interrupted' and exits 130 or 143; a second\n"
+    "      signal ends it at once\n"
     "  seiche check SCENE.yaml [--set key.path=value ...]\n"
     "      validate the scene and print it as resolved, with derived numbers\n"
     "  seiche modes SCENE.yaml [--count N] [--output DIR] [--response F0:F1:N]\n"
@@ -34,7 +38,7 @@ const char* kUsage =
     "\n"
     "--set overrides any scene value by its YAML path, e.g.\n"
     "  --set time.end=0.5 --set solid.plates[0].elements=[8,80]\n"
-    "exit codes: 0 success, 2 bad input, 1 run failure\n";
+    "exit codes: 0 success, 2 bad input, 1 run failure, 130 / 143 interrupted\n";
 
 struct Args {
   std::string command;
@@ -42,6 +46,7 @@ struct Args {
   std::string output;
   std::vector<std::string> overrides;
   bool quiet = false;
+  bool overwrite = false;
   std::vector<std::pair<std::string, std::string>> modes_options;
 };
 
@@ -60,6 +65,7 @@ Args parse_args(int argc, char** argv) {
     else if (s == "--set") a.overrides.push_back(value(s));
     else if (s.rfind("--set=", 0) == 0) a.overrides.push_back(s.substr(6));
     else if (s == "--quiet" || s == "-q") a.quiet = true;
+    else if (s == "--overwrite") a.overwrite = true;
     else if (seiche::app::is_modes_option(s)) a.modes_options.emplace_back(s, value(s));
     else if (!s.empty() && s[0] == '-') throw seiche::InputError("unknown option '" + s + "'\n\n" + kUsage);
     else a.files.push_back(s);
@@ -105,6 +111,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     const Args a = parse_args(argc, argv);
+    if (a.command != "run" && a.overwrite) throw seiche::InputError("--overwrite is an option of seiche run only");
     if (a.command == "plot") return plot(a);
     if (a.command != "modes" && !a.modes_options.empty())
       throw seiche::InputError(a.modes_options[0].first + " is an option of seiche modes only");
@@ -128,8 +135,11 @@ int main(int argc, char** argv) {
     }
     bool fixed = false;
     seiche::app::initial_dt(scene, fixed);  // reject a bad dt before writing anything
-    seiche::app::run_scene(scene, {a.output, a.quiet});
+    seiche::app::run_scene(scene, {a.output, a.quiet, a.overwrite});
     return 0;
+  } catch (const seiche::app::Interrupted& e) {
+    std::cerr << "\nseiche: " << e.what() << "\n";
+    return 128 + e.signal;
   } catch (const seiche::InputError& e) {
     std::cerr << "seiche: error: " << e.what() << "\n";
     return 2;

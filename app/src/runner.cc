@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -64,6 +65,40 @@ class Progress {
   double last_t_ = 0.0;
 };
 
+// SIGINT and SIGTERM during a run: the first is noted and the time loop
+// stops after the step it is in, writes everything and exits 128 + signal;
+// a second one takes the system's default action (the process ends at once).
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void note_stop_signal(int sig) {
+  if (g_stop_signal != 0) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  g_stop_signal = sig;
+}
+
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = note_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  int received() const { return g_stop_signal; }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
 void record_row(RunWriter& writer, const Scene& scene, double t) {
   writer.begin_row(t);
   if (scene.has_excitation) {
@@ -116,7 +151,9 @@ double initial_dt(const Scene& scene, bool& fixed) {
 void run_scene(Scene& scene, const RunOptions& options) {
   bool fixed = false;
   double dt = initial_dt(scene, fixed);
+  const OutputFolder folder(options.output_dir, options.overwrite);
   RunWriter writer(options.output_dir, scene.root.resolved_yaml(), scene.output.flush_interval_s);
+  const StopSignals signals;
   if (!dealii_version().empty()) writer.put_text("dealii_version", dealii_version());
   writer.put_text("scene_kind", scene.kind);
   Model& model = *scene.model;
@@ -145,7 +182,7 @@ void run_scene(Scene& scene, const RunOptions& options) {
     model.start();  // settles the water (fluid.settle_time) before the first row
     if (!fixed) dt = scene.common.dt_safety * model.stable_dt();
     maybe_output(false);
-    while (t < t_end - eps) {
+    while (t < t_end - eps && !signals.received()) {
       if (!fixed) dt = scene.common.dt_safety * model.stable_dt();
       if (!(dt > 0.0) || !std::isfinite(dt))
         throw RunError("the stable time step became " + std::to_string(dt) + " s", "time loop", t);
@@ -172,9 +209,18 @@ void run_scene(Scene& scene, const RunOptions& options) {
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
   writer.put("n_steps", static_cast<double>(step), "1");
   writer.put("wall_time_loop_s", wall, "s");
-  writer.put("wall_seconds_per_simulated_second", wall / t_end, "1");
+  writer.put("wall_seconds_per_simulated_second", wall / std::max(t, 1e-300), "1");
   ReportingMeta meta(writer);
   model.finish(meta, writer.times(), writer.series());
+  if (const int sig = signals.received()) {
+    const std::string name = sig == SIGINT ? "SIGINT" : "SIGTERM";
+    std::ostringstream where;
+    where << "at t = " << t << " s of " << t_end << " s, step " << step;
+    writer.put_text("status", "interrupted: " + name + " " + where.str());
+    writer.flush();
+    throw Interrupted(sig, "interrupted by " + name + " " + where.str() + "; " + writer.file_path() +
+                               " holds the run until then");
+  }
   writer.put_text("status", "completed");
   writer.flush();
   if (!options.quiet)

@@ -2,6 +2,7 @@
 // snapshots, progress on stderr, and the end-of-run analysis into /meta.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include "scene.h"
@@ -11,10 +12,21 @@ namespace seiche::app {
 struct RunOptions {
   std::string output_dir;
   bool quiet = false;
+  bool overwrite = false;  ///< replace a finished run in output_dir
+};
+
+/// The run stopped on SIGINT or SIGTERM after finishing its step and writing
+/// everything (status "interrupted ..."); main exits with 128 + signal.
+struct Interrupted : std::runtime_error {
+  Interrupted(int sig, const std::string& what) : std::runtime_error(what), signal(sig) {}
+  int signal;
 };
 
 /// Runs the scene to its end time. Throws RunError on failure after flushing
-/// everything recorded so far (and marking /meta status as failed).
+/// everything recorded so far (and marking /meta status as failed), and
+/// Interrupted after a first SIGINT or SIGTERM (a second one ends the process
+/// at once). Claims the output folder first (OutputFolder: InputError if it
+/// is in use, or holds a run and overwrite is false).
 void run_scene(Scene& scene, const RunOptions& options);
 
 /// The dt the run would start with and whether it is fixed (for `check`).

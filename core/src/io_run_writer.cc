@@ -2,8 +2,11 @@
 // a small RAII type so every exit path closes them.
 #include <hdf5.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -95,9 +98,23 @@ struct RunWriter::Impl {
     s.written = n;
   }
 
+  // Written whole to a temporary file and renamed over the old one, after
+  // the HDF5 flush that holds its snapshots: a reader (or a kill) never sees
+  // a truncated sidecar, nor one that lists a snapshot run.h5 lacks.
   void write_xdmf(const std::string& name) const {
+    const std::string path = dir + "/" + name + ".xdmf", tmp = path + ".tmp";
+    {
+      std::ofstream x(tmp);
+      write_xdmf_text(x, name);
+      x.flush();
+      if (!x) throw RunError("cannot write '" + tmp + "'");
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw RunError("cannot replace '" + path + "': " + std::strerror(errno));
+  }
+
+  void write_xdmf_text(std::ostream& x, const std::string& name) const {
     const auto& records = snapshots.at(name);
-    std::ofstream x(dir + "/" + name + ".xdmf");
     x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
       << "  <Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const auto& r : records) {
@@ -141,8 +158,15 @@ RunWriter::RunWriter(const std::string& dir, const std::string& resolved_scene, 
   impl_->dir = dir;
   impl_->flush_interval_s = flush_interval_s;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  impl_->file = H5Handle(H5Fcreate(file_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  impl_->meta = H5Handle(H5Gcreate2(impl_->file, "/meta", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  // The file format of HDF5 1.8 and later, so that /meta keeps its
+  // attributes in dense storage: a resolved scene larger than the 64 KiB
+  // that compact attribute storage allows (a long polygon wall) still fits.
+  H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
+  impl_->file = H5Handle(H5Fcreate(file_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
+  H5Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  check(H5Pset_attr_phase_change(gcpl, 0, 0), "H5Pset_attr_phase_change");
+  impl_->meta = H5Handle(H5Gcreate2(impl_->file, "/meta", H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose);
   impl_->timeseries =
       H5Handle(H5Gcreate2(impl_->file, "/timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
   impl_->fields = H5Handle(H5Gcreate2(impl_->file, "/fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
@@ -288,9 +312,9 @@ void RunWriter::snapshot(const std::vector<Snapshot>& snapshots, double time) {
     write_fields(s.point_fields, s.points.size(), rec.point_fields);
     write_fields(s.cell_fields, s.quads.size(), rec.cell_fields);
     records.push_back(rec);
-    I.write_xdmf(s.name);
   }
   check(H5Fflush(I.file, H5F_SCOPE_GLOBAL), "H5Fflush");
+  for (const Snapshot& s : snapshots) I.write_xdmf(s.name);
 }
 
 const std::vector<double>& RunWriter::times() const { return impl_->time.values; }

@@ -9,10 +9,15 @@
 namespace seiche_test {
 
 /// The doubles of dataset `path` ("/timeseries/time"), empty if missing;
-/// its `units` attribute into `units` if asked.
-inline std::vector<double> read_dataset(const std::string& file, const std::string& path, std::string* units = nullptr) {
+/// its `units` attribute into `units` if asked. With `live`, HDF5's file
+/// locking is off for this open, as a reader of a running run needs.
+inline std::vector<double> read_dataset(const std::string& file, const std::string& path, std::string* units = nullptr,
+                                        bool live = false) {
   std::vector<double> v;
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  if (live) H5Pset_file_locking(fapl, false, true);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, fapl);
+  H5Pclose(fapl);
   if (f < 0) return v;
   const hid_t set = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
   if (set >= 0) {
@@ -33,6 +38,26 @@ inline std::vector<double> read_dataset(const std::string& file, const std::stri
   }
   H5Fclose(f);
   return v;
+}
+
+/// The text attribute `name` of /meta ("status"), empty if missing.
+inline std::string read_meta_text(const std::string& file, const std::string& name) {
+  std::string s;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return s;
+  const hid_t g = H5Gopen2(f, "/meta", H5P_DEFAULT);
+  if (g >= 0 && H5Aexists(g, name.c_str()) > 0) {
+    const hid_t a = H5Aopen(g, name.c_str(), H5P_DEFAULT);
+    const hid_t t = H5Aget_type(a);
+    s.assign(H5Tget_size(t), '\0');
+    H5Aread(a, t, s.data());
+    s = s.c_str();
+    H5Tclose(t);
+    H5Aclose(a);
+  }
+  if (g >= 0) H5Gclose(g);
+  H5Fclose(f);
+  return s;
 }
 
 }  // namespace seiche_test

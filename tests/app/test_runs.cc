@@ -1,6 +1,12 @@
 // Short real runs through the command line: the HDF5 layout a user reads.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include "cli_harness.h"
 #include "h5_read.h"
@@ -31,6 +37,9 @@ TEST(Runs, DryVibrationWritesTipHistoryAndSnapshots) {
   EXPECT_TRUE(std::filesystem::exists(out / "plate.xdmf"));
   const std::string xdmf = slurp(out / "plate.xdmf");
   EXPECT_NE(xdmf.find("von_mises"), std::string::npos);
+  // The sidecar is written to a temporary file and renamed (issue 13, item 5).
+  EXPECT_FALSE(std::filesystem::exists(out / "plate.xdmf.tmp"));
+  EXPECT_NE(xdmf.find("run.h5:/fields/plate/000001"), std::string::npos) << xdmf;
 }
 
 TEST(Runs, SetChangesResolution) {
@@ -39,4 +48,115 @@ TEST(Runs, SetChangesResolution) {
                             dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("40 Q"), std::string::npos) << r.out;
+}
+
+// A folder that holds a run is not overwritten unless asked (issue 13, item 3:
+// a second run used to truncate the first one's run.h5 before failing).
+TEST(Runs, AFolderThatHoldsARunIsRefusedUnlessOverwrite) {
+  const auto dir = scratch("folder_claim");
+  const auto out = dir / "out";
+  const std::string run = "run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --output '" + out.string() +
+                          "' --set time.end=0.01 --quiet";
+  ASSERT_EQ(run_seiche(run, dir).code, 0);
+  const std::string h5 = (out / "run.h5").string();
+  const auto before = std::filesystem::last_write_time(h5);
+  auto r = run_seiche(run, dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("already holds a run"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--overwrite"), std::string::npos) << r.err;
+  EXPECT_EQ(std::filesystem::last_write_time(h5), before);
+  EXPECT_EQ(read_meta_text(h5, "status"), "completed");
+  r = run_seiche(run + " --overwrite --set time.end=0.02", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NEAR(read_series(h5, "time").back(), 0.02, 1e-12);
+  r = run_seiche("check " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --overwrite", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--overwrite is an option of seiche run only"), std::string::npos) << r.err;
+}
+
+namespace {
+
+// Starts `seiche ARGS...` with stdout and stderr into DIR; returns its pid.
+pid_t spawn_seiche(const std::vector<std::string>& args, const std::filesystem::path& dir) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+    if (!freopen(out.c_str(), "w", stdout) || !freopen(err.c_str(), "w", stderr)) _exit(127);
+    std::vector<char*> argv{const_cast<char*>(SEICHE_EXE)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(SEICHE_EXE, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits until the run has written rows past t = `t_min` (read with HDF5's
+// file locking off, as a reader of a live run must), at most 60 s.
+bool wait_for_rows(const std::string& h5, double t_min) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // a half-written file is expected here
+  for (int i = 0; i < 600; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!std::filesystem::exists(h5)) continue;
+    const auto t = read_dataset(h5, "/timeseries/time", nullptr, true);
+    if (!t.empty() && t.back() > t_min) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+// SIGTERM (and SIGINT, the same path) ends the step, writes everything with
+// status "interrupted" and exits 128 + signal (issue 13, item 4); while it
+// runs, a second run into the same folder is refused even with --overwrite.
+TEST(Runs, SigtermStopsCleanlyAndARunningFolderIsRefused) {
+  const auto dir = scratch("sigterm");
+  const auto out = dir / "out";
+  const std::string h5 = (out / "run.h5").string();
+  const pid_t pid = spawn_seiche({"run", SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml", "--output", out.string(),
+                                  "--set", "time.end=1000", "--set", "output.flush_interval_s=0.1"},
+                                 dir);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(wait_for_rows(h5, 0.01)) << slurp(dir / "stderr.txt");
+  const auto second = dir / "second";
+  std::filesystem::create_directories(second);
+  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --output '" + out.string() +
+                                "' --overwrite --set time.end=0.01 --quiet",
+                            second);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("another seiche run (pid " + std::to_string(pid) + ")"), std::string::npos) << r.err;
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  const std::string err = slurp(dir / "stderr.txt");
+  EXPECT_NE(err.find("interrupted by SIGTERM at t = "), std::string::npos) << err;
+  const std::string st = read_meta_text(h5, "status");
+  EXPECT_EQ(st.rfind("interrupted: SIGTERM at t = ", 0), 0u) << st;
+  const auto t = read_series(h5, "time");
+  const auto x = read_series(h5, "tip_displacement_x");
+  ASSERT_GT(t.size(), 10u);
+  EXPECT_EQ(x.size(), t.size());
+  EXPECT_LT(t.back(), 1000.0);
+  EXPECT_GT(read_dataset(h5, "/meta/wall_time_loop_s").size(), 0u);
+}
+
+// A resolved scene over 64 KiB (HDF5's limit for an attribute in compact
+// storage) is stored whole (issue 13, item 6: the run used to fail).
+TEST(Runs, AResolvedSceneOver64KiBIsStored) {
+  const auto dir = scratch("big_scene");
+  std::string text = slurp(SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml");
+  const std::string long_name(70000, 'a');
+  const auto at = text.find("name: dry_vibration");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("name: dry_vibration").size(), "name: " + long_name);
+  const std::string scene = write_scene(dir, "big.yaml", text);
+  const auto out = dir / "out";
+  const auto r = run_seiche("run '" + scene + "' --output '" + out.string() + "' --set time.end=0.01 --quiet", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string stored = read_meta_text((out / "run.h5").string(), "scene");
+  EXPECT_GT(stored.size(), 70000u);
+  EXPECT_NE(stored.find(long_name), std::string::npos);
+  EXPECT_EQ(read_meta_text((out / "run.h5").string(), "status"), "completed");
 }

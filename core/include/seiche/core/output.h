@@ -26,6 +26,22 @@
 
 namespace seiche {
 
+/// A run's claim on its output folder, held for the run's lifetime. Throws
+/// InputError (nothing written) when another seiche run holds the folder,
+/// when it already holds a run.h5 and `overwrite` is false, or when it
+/// cannot be made. Creates the folder and DIR/.seiche.lock (an advisory
+/// lock the system releases when the process ends, however it ends).
+class OutputFolder {
+ public:
+  OutputFolder(const std::string& dir, bool overwrite);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 class RunWriter final : public TimeSeriesSink, public MetaSink {
  public:
   /// Creates DIR (if needed) and DIR/run.h5 (overwriting), writes /meta basics.

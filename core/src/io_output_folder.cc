@@ -1,0 +1,70 @@
+// The output folder of a run: refused when it already holds a run (unless
+// the user asks to replace it) or when another seiche run writes to it, and
+// held for the run with an advisory lock (flock on DIR/.seiche.lock, which
+// the system drops when the process ends, however it ends).
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "seiche/core/errors.h"
+#include "seiche/core/output.h"
+
+namespace seiche {
+
+namespace {
+
+std::string in_use_message(const std::string& dir, int fd) {
+  char buf[32] = {0};
+  const ssize_t n = pread(fd, buf, sizeof buf - 1, 0);
+  const std::string pid = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string("unknown");
+  return "--output: another seiche run (pid " + pid + ") is writing to '" + dir +
+         "'; wait for it to end or choose another folder";
+}
+
+}  // namespace
+
+OutputFolder::OutputFolder(const std::string& dir, bool overwrite) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path d(dir);
+  if (fs::exists(d, ec) && !fs::is_directory(d, ec))
+    throw InputError("--output: '" + dir + "' exists and is not a folder");
+  const fs::path lock = d / ".seiche.lock";
+  if (fs::exists(lock, ec)) {
+    const int fd = ::open(lock.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd >= 0) {
+      const bool busy = flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+      const std::string message = busy ? in_use_message(dir, fd) : std::string();
+      ::close(fd);
+      if (busy) throw InputError(message);
+    }
+  }
+  if (!overwrite && fs::exists(d / "run.h5", ec))
+    throw InputError("--output: '" + dir +
+                     "' already holds a run (run.h5); give --overwrite to replace it, or another folder");
+  fs::create_directories(d, ec);
+  if (ec) throw InputError("--output: cannot create the folder '" + dir + "': " + ec.message());
+  fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError("--output: cannot write in '" + dir + "': " + std::strerror(errno));
+  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const std::string message = in_use_message(dir, fd_);
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(message);
+  }
+  const std::string pid = std::to_string(getpid());
+  if (ftruncate(fd_, 0) != 0 || pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    // The pid is only for the message a second run prints; the lock holds without it.
+  }
+}
+
+OutputFolder::~OutputFolder() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+}  // namespace seiche
