@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Rung 2 of the accuracy ladder: the steady forced response of an SPH-FEM run
+against linear theory's frequency response.
+
+    /usr/bin/python3 benchmarks/ladder/forced_response.py MODES.h5 RUN.h5 [RUN2.h5 ...]
+        [--t0 2.0] [--t1 END] [--free 0.954,1.969] [--series tip_displacement_x] [--plot OUT.png]
+
+MODES.h5 is from `seiche modes SCENE --response F0:F1:N --output DIR` on a
+grid that holds each run's frequency; each RUN.h5 is from `seiche run` of the
+same scene with a sine table motion (`excitation: {type: sine, amplitude: A,
+frequency: f}`, read from the run's stored scene). The tip history on whole
+forcing cycles in [t0, t1] is fitted by least squares with
+c0 + c1 t + a sin(w t) + b cos(w t), plus a free sine and cosine at each
+frequency of --free (the transients of the start from rest that the water
+does not damp), so that the steady part is x = |X| sin(w t + phi) with
+|X| = hypot(a, b) and phi = atan2(b, a): linear theory's convention for a
+table acceleration A sin(w t) (`seiche modes`: the response per unit
+acceleration and its phase). Prints, per run, |X|/A and phi beside linear
+theory's, and the errors.
+"""
+import argparse
+import os
+import sys
+
+import h5py
+import numpy as np
+import yaml
+
+
+
+def save_panels(path, panels):
+    """panels: [(title, t, x_sph, x_lin)], one row each, tip in mm."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 1.9 * len(panels) + 0.4), sharex=True, squeeze=False)
+    for ax, (title, t, xs, xl) in zip(axes[:, 0], panels):
+        ax.plot(t, xl, lw=2.0, color="k", label="linear theory, steady")
+        ax.plot(t, xs, lw=1.2, label="SPH-FEM")
+        ax.set_title(title, fontsize=9)
+        ax.set_ylabel("tip x (mm)")
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=8, loc="upper right")
+    axes[-1, 0].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
+
+
+def run_excitation(f):
+    scene = yaml.safe_load(f["meta"].attrs["scene"].decode() if isinstance(f["meta"].attrs["scene"], bytes)
+                           else f["meta"].attrs["scene"])
+    e = scene.get("excitation") or {}
+    if e.get("type") != "sine" or e.get("start", 0) != 0 or e.get("phase", 0) != 0:
+        raise SystemExit("forced_response.py: the run's excitation must be a sine from t = 0 with phase 0")
+    freq = e["frequency"] if "frequency" in e else 1.0 / e["period"]
+    return float(e["amplitude"]), float(freq)
+
+
+def steady_fit(t, x, freq, free, t0, t1):
+    w = 2 * np.pi * freq
+    n_cycles = np.floor((min(t1, t[-1]) - t0) * freq)
+    if n_cycles < 2:
+        raise SystemExit(f"forced_response.py: fewer than two forcing cycles after t0 = {t0} s")
+    t1 = t0 + n_cycles / freq
+    m = (t >= t0) & (t <= t1)
+    cols = [np.ones(m.sum()), t[m] - t0, np.sin(w * t[m]), np.cos(w * t[m])]
+    for fr in free:
+        if abs(fr - freq) > 0.05 * freq:
+            cols += [np.sin(2 * np.pi * fr * t[m]), np.cos(2 * np.pi * fr * t[m])]
+    X = np.column_stack(cols)
+    c, *_ = np.linalg.lstsq(X, x[m], rcond=None)
+    resid = x[m] - X @ c
+    return c[2], c[3], float(np.sqrt(np.mean(resid**2))), int(n_cycles)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("modes")
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--t0", type=float, default=2.0)
+    ap.add_argument("--t1", type=float, default=float("inf"))
+    ap.add_argument("--free", default="")
+    ap.add_argument("--series", default="tip_displacement_x")
+    ap.add_argument("--plot", default=None)
+    a = ap.parse_args()
+    free = [float(s) for s in a.free.split(",") if s]
+    with h5py.File(a.modes, "r") as f:
+        fl = f["response/frequency"][()]
+        names = [k[: -len("_amplitude")] for k in f["response"].keys()
+                 if k.startswith("tip_x_") and k.endswith("_amplitude")]
+        amp_l = f[f"response/{names[0]}_amplitude"][()]
+        ph_l = f[f"response/{names[0]}_phase"][()]
+    print(f"{'run':24s} {'f Hz':>6s} {'A m/s2':>8s} {'cycles':>6s}  {'|X|/A lin':>10s} {'|X|/A SPH':>10s} "
+          f"{'error':>7s}  {'phase lin':>9s} {'phase SPH':>9s} {'diff':>6s}  {'resid/|X|':>9s}")
+    panels = []
+    for path in a.runs:
+        with h5py.File(path, "r") as f:
+            A, freq = run_excitation(f)
+            t = f["timeseries/time"][()]
+            x = f["timeseries/" + a.series][()]
+        k = int(np.argmin(np.abs(fl - freq)))
+        if abs(fl[k] - freq) > 1e-9 * max(1.0, freq):
+            raise SystemExit(f"forced_response.py: {a.modes} has no response at {freq} Hz (nearest {fl[k]})")
+        sa, sb, resid, n = steady_fit(t, x, freq, free, a.t0, a.t1)
+        X = np.hypot(sa, sb)
+        ph = np.degrees(np.arctan2(sb, sa))
+        dph = (ph - ph_l[k] + 180.0) % 360.0 - 180.0
+        label = os.path.basename(os.path.dirname(os.path.abspath(path)))
+        print(f"{label:24s} {freq:6.3f} {A:8.4f} {n:6d}  {amp_l[k]:10.5f} {X / abs(A):10.5f} "
+              f"{100 * (X / abs(A) / amp_l[k] - 1):+6.1f}%  {ph_l[k]:9.1f} {ph:9.1f} {dph:+6.1f}  {resid / X:9.3f}")
+        w = 2 * np.pi * freq
+        title = (f"{label}: {freq:g} Hz, A = {A:g} m/s^2; amplitude {100 * (X / abs(A) / amp_l[k] - 1):+.0f} %, "
+                 f"phase {dph:+.0f} deg")
+        panels.append((title, t, x * 1e3, 1e3 * A * amp_l[k] * np.sin(w * t + np.radians(ph_l[k]))))
+    if a.plot:
+        save_panels(a.plot, panels)
+
+if __name__ == "__main__":
+    main()
