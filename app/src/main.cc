@@ -1,6 +1,7 @@
 // seiche command line. The one place that catches: exit 0 success, 2 bad
 // input (scene or command line), 1 run failure.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -96,6 +97,16 @@ int plot(const Args& a) {
   return rc == 0 ? 0 : 1;
 }
 
+// A failed run has written and closed everything it could (the run writer's
+// destructor ran while the error unwound). Exit without the libraries' exit
+// handlers: HDF5 1.10 retries at exit to close a file whose close failed (a
+// full disk) and crashes there (exit 139 instead of 1).
+int failed_exit() {
+  std::cout.flush();
+  std::cerr.flush();
+  std::_Exit(1);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -145,9 +156,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const seiche::RunError& e) {
     std::cerr << "\nseiche: run failed: " << e.what() << "\n";
-    return 1;
+    return failed_exit();
   } catch (const std::exception& e) {
     std::cerr << "\nseiche: run failed: " << e.what() << "\n";
-    return 1;
+    return failed_exit();
   }
 }

@@ -195,8 +195,11 @@ void run_scene(Scene& scene, const RunOptions& options) {
     }
   } catch (const RunError& e) {
     progress.done();
-    writer.put_text("status", std::string("failed: ") + e.what());
-    writer.flush();
+    try {  // a full disk may refuse these too; the run's own error is the one to report
+      writer.put_text("status", std::string("failed: ") + e.what());
+      writer.flush();
+    } catch (const RunError&) {
+    }
     try {
       ReportingMeta meta(writer);
       model.finish(meta, writer.times(), writer.series());

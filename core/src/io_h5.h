@@ -4,6 +4,9 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
+#include <cstring>
+
 #include <string>
 
 #include "seiche/core/errors.h"
@@ -41,7 +44,11 @@ class H5Handle {
 };
 
 inline void check(herr_t status, const std::string& what) {
-  if (status < 0) throw RunError("HDF5: " + what + " failed");
+  if (status >= 0) return;
+  const int e = errno;  // set by HDF5's file driver when the system refused a write
+  std::string message = "HDF5: " + what + " failed";
+  if (e == ENOSPC || e == EDQUOT || e == EIO || e == EROFS || e == EFBIG) message += ": " + std::string(std::strerror(e));
+  throw RunError(message);
 }
 
 inline void write_string_attribute(hid_t obj, const std::string& name, const std::string& value) {

@@ -1,6 +1,7 @@
 // HDF5 run file and XDMF sidecars: see output.h. HDF5 handles are wrapped in
 // a small RAII type so every exit path closes them.
 #include <hdf5.h>
+#include <sys/statvfs.h>
 
 #include <cerrno>
 #include <chrono>
@@ -71,12 +72,45 @@ struct RunWriter::Impl {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   std::map<std::string, std::vector<SnapshotRecord>> snapshots;  // by snapshot name
 
+  static constexpr hsize_t kChunk = 4096;  // values per chunk of a time series
+
+  // Stops the run before a write the disk cannot hold: HDF5 that runs out of
+  // space halfway through a flush leaves a file whose last records do not
+  // read back. `bytes` is what the write allocates; the margin keeps room
+  // for the status the failed run still writes.
+  void ensure_space(double bytes, const char* what) const {
+    struct statvfs fs {};
+    if (statvfs(dir.c_str(), &fs) != 0) return;  // cannot tell: let HDF5 report it
+    const double free_bytes = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+    const double need = 1.5 * bytes + 64.0 * 1024.0;
+    if (free_bytes >= need) return;
+    std::ostringstream os;
+    os << "the disk holding '" << dir << "' is full: " << static_cast<long>(free_bytes / 1024) << " KiB free, "
+       << what << " needs about " << static_cast<long>(need / 1024)
+       << " KiB; stopped before writing it, so run.h5 keeps every row flushed until now";
+    throw RunError(os.str());
+  }
+
+  // What appending the buffered rows allocates: the new chunks plus their index.
+  double pending_bytes() const {
+    double b = 0.0;
+    const auto series_bytes = [&](const Series& x) {
+      const hsize_t n = x.values.size();
+      if (n == x.written) return;
+      const hsize_t chunks = (n + kChunk - 1) / kChunk - (x.written + kChunk - 1) / kChunk;
+      b += static_cast<double>(chunks) * kChunk * sizeof(double) + 1024.0;
+    };
+    series_bytes(time);
+    for (const auto& x : series) series_bytes(x);
+    return b;
+  }
+
   void create_dataset(Series& s) {
     hsize_t dims[1] = {0};
     hsize_t maxdims[1] = {H5S_UNLIMITED};
     H5Handle space(H5Screate_simple(1, dims, maxdims), H5Sclose);
     H5Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-    hsize_t chunk[1] = {4096};
+    hsize_t chunk[1] = {kChunk};
     check(H5Pset_chunk(plist, 1, chunk), "H5Pset_chunk");
     s.dataset = H5Handle(H5Dcreate2(timeseries, s.name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist,
                                     H5P_DEFAULT), H5Dclose);
@@ -107,7 +141,11 @@ struct RunWriter::Impl {
       std::ofstream x(tmp);
       write_xdmf_text(x, name);
       x.flush();
-      if (!x) throw RunError("cannot write '" + tmp + "'");
+      if (!x) {
+        const int e = errno;
+        std::remove(tmp.c_str());
+        throw RunError("cannot write '" + tmp + "': " + std::strerror(e));
+      }
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
       throw RunError("cannot replace '" + path + "': " + std::strerror(errno));
@@ -238,6 +276,7 @@ void RunWriter::end_row() {
 
 void RunWriter::flush() {
   auto& I = *impl_;
+  I.ensure_space(I.pending_bytes(), "writing the buffered rows");
   I.append(I.time);
   for (auto& s : I.series) I.append(s);
   check(H5Fflush(I.file, H5F_SCOPE_GLOBAL), "H5Fflush");
@@ -262,6 +301,14 @@ void RunWriter::put_text(const std::string& key, const std::string& value) {
 
 void RunWriter::snapshot(const std::vector<Snapshot>& snapshots, double time) {
   auto& I = *impl_;
+  double bytes = 0.0;
+  for (const Snapshot& s : snapshots) {
+    std::size_t values = 2 * s.points.size() + 4 * s.quads.size();
+    for (const Field& f : s.point_fields) values += (f.n_components == 2 ? 3 : f.n_components) * s.points.size();
+    for (const Field& f : s.cell_fields) values += static_cast<std::size_t>(f.n_components) * s.quads.size();
+    bytes += 8.0 * static_cast<double>(values) + 4096.0 * (3 + s.point_fields.size() + s.cell_fields.size());
+  }
+  I.ensure_space(bytes, "the snapshot");
   for (const Snapshot& s : snapshots) {
     auto& records = I.snapshots[s.name];
     const std::string base = "/fields/" + s.name;

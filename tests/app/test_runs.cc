@@ -160,3 +160,29 @@ TEST(Runs, AResolvedSceneOver64KiBIsStored) {
   EXPECT_NE(stored.find(long_name), std::string::npos);
   EXPECT_EQ(read_meta_text((out / "run.h5").string(), "status"), "completed");
 }
+
+// A full disk stops the run before HDF5 writes a record it cannot finish:
+// exit 1, a message that names the disk, and every row flushed until then
+// readable (issue 13, item 2: it used to crash with exit 139 in HDF5's exit
+// handler and leave /timeseries unreadable). Needs a 1 MiB tmpfs, so root.
+TEST(Runs, AFullDiskStopsTheRunWithItsRowsReadable) {
+  const auto dir = scratch("full_disk");
+  const auto disk = dir / "disk";
+  std::filesystem::create_directories(disk);
+  if (std::system(("mount -t tmpfs -o size=1m tmpfs '" + disk.string() + "' 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  const auto out = disk / "o";
+  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --output '" + out.string() +
+                                "' --set output.flush_interval_s=0.2 --quiet",
+                            dir);
+  const std::string h5 = (out / "run.h5").string();
+  const auto t = read_series(h5, "time");
+  const auto x = read_series(h5, "tip_displacement_x");
+  const std::string status = read_meta_text(h5, "status");
+  std::system(("umount '" + disk.string() + "'").c_str());
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("is full"), std::string::npos) << r.err;
+  EXPECT_EQ(status.rfind("failed: the disk holding", 0), 0u) << status;
+  ASSERT_GT(t.size(), 100u);
+  EXPECT_EQ(x.size(), t.size());
+}
