@@ -223,6 +223,25 @@ void apply_override(YAML::Node& root, const std::string& assignment, std::set<st
   overridden.insert(path);
 }
 
+// A key given twice in one mapping: yaml-cpp keeps both and reads the first.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& path, const std::string& source) {
+  if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : flow_text(kv.first);
+      const int line = kv.first.Mark().line + 1;
+      const auto [it, added] = first_line.emplace(key, line);
+      if (!added)
+        throw InputError(source + ":" + std::to_string(line) + ": " + join(path, key) + ": key given twice (first at line " +
+                         std::to_string(it->second) + "); give it once");
+      refuse_duplicate_keys(kv.second, join(path, key), source);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      refuse_duplicate_keys(node[i], path + "[" + std::to_string(i) + "]", source);
+  }
+}
+
 }  // namespace
 
 ConfigNode ConfigNode::load_string(const std::string& text, const std::vector<std::string>& overrides,
@@ -230,11 +249,16 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::vector<st
   auto impl = std::make_shared<Impl>();
   impl->source = source;
   try {
-    impl->root = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw InputError(source + ":" + std::to_string(docs[1].Mark().line + 1) +
+                       ": a second YAML document ('---'); a scene file holds one");
+    impl->root = docs.empty() ? YAML::Node() : docs[0];
   } catch (const YAML::ParserException& e) {
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   if (!impl->root.IsMap()) throw InputError(source + ": the scene must be a YAML mapping (key: value) at the top level");
+  refuse_duplicate_keys(impl->root, "", source);
   for (const auto& o : overrides) apply_override(impl->root, o, impl->overridden);
   return ConfigNode(impl, "");
 }
@@ -477,6 +501,14 @@ void check_unknown(const ConfigNode::Impl& doc, const YAML::Node& node, const st
       if (doc.sections.count(child)) check_unknown(doc, kv.second, child, report);
     }
   } else if (node.IsSequence()) {
+    // The scene read keys here, so it wanted a mapping: a list is not one
+    // (its values would be ignored and the keys take their defaults).
+    const auto it = doc.asked.find(path);
+    if (it != doc.asked.end() && !it->second.empty()) {
+      std::vector<std::string> keys(it->second.begin(), it->second.end());
+      report(path, "expected a section of key: value pairs, got a list; keys here: " + join_list(keys));
+      return;
+    }
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string child = path + "[" + std::to_string(i) + "]";
       if (doc.sections.count(child)) check_unknown(doc, node[i], child, report);

@@ -96,6 +96,16 @@ INSTANTIATE_TEST_SUITE_P(
              "--set time.end: expected key.path=value"},
         Case{"gravity_wrong_size", kBase + "gravity: [0]\n", "",
              "scene.yaml:14: gravity: value [0]: expected a list of 2 numbers in (-inf, inf)"},
+        Case{"duplicate_key", replace(kBase, "      height: 0.08\n", "      height: 0.08\n      height: 0.3\n"), "",
+             "scene.yaml:11: solid.plates[0].height: key given twice (first at line 10); give it once"},
+        Case{"duplicate_section", kBase + "time: {end: 1.0}\n", "",
+             "scene.yaml:14: time: key given twice (first at line 2); give it once"},
+        Case{"second_document", kBase + "---\nname: other\n", "",
+             "scene.yaml:15: a second YAML document ('---'); a scene file holds one"},
+        Case{"section_as_list", replace(kBase, "  material: {youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}\n",
+                                        "  material: {youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}\n"
+                                        "  integrator: [newmark]\n"),
+             "", "scene.yaml:7: solid.integrator: expected a section of key: value pairs, got a list; keys here: theta, type"},
         Case{"not_yaml", replace(kBase, "tank: {length: 0.30, height: 0.25}", "tank: {length: 0.30, height: 0.25"),
              "", "scene.yaml:4: not valid YAML: end of map flow not found"}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.label); });
