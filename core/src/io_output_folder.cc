@@ -44,11 +44,25 @@ OutputFolder::OutputFolder(const std::string& dir, bool overwrite) {
       if (busy) throw InputError(message);
     }
   }
-  if (!overwrite && fs::exists(d / "run.h5", ec))
-    throw InputError("--output: '" + dir +
-                     "' already holds a run (run.h5); give --overwrite to replace it, or another folder");
+  const fs::path h5 = d / "run.h5";
+  if (fs::exists(h5, ec)) {
+    if (!fs::is_regular_file(h5, ec))
+      throw InputError("--output: '" + h5.string() + "' exists and is not a file; remove it or choose another folder");
+    if (!overwrite)
+      throw InputError("--output: '" + dir +
+                       "' already holds a run (run.h5); give --overwrite to replace it, or another folder");
+    if (::access(h5.c_str(), W_OK) != 0)
+      throw InputError("--output: '" + h5.string() + "' cannot be replaced: " + std::strerror(errno));
+  }
+  // The sidecars are renamed into place: a folder in the way would stop the run later.
+  if (fs::is_directory(d, ec))
+    for (const auto& entry : fs::directory_iterator(d, ec))
+      if (entry.path().extension() == ".xdmf" && entry.is_directory(ec))
+        throw InputError("--output: '" + entry.path().string() + "' is a folder; remove it or choose another folder");
   fs::create_directories(d, ec);
   if (ec) throw InputError("--output: cannot create the folder '" + dir + "': " + ec.message());
+  if (::access(d.c_str(), W_OK) != 0)
+    throw InputError("--output: cannot write in '" + dir + "': " + std::strerror(errno));
   fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError("--output: cannot write in '" + dir + "': " + std::strerror(errno));
   if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {

@@ -186,3 +186,31 @@ TEST(Runs, AFullDiskStopsTheRunWithItsRowsReadable) {
   ASSERT_GT(t.size(), 100u);
   EXPECT_EQ(x.size(), t.size());
 }
+
+// Output-folder problems are the user's: exit 2 before anything runs, with
+// the path and the reason (issue 13, item 13).
+TEST(Runs, OutputFolderProblemsAreInputErrors) {
+  const auto dir = scratch("folder_problems");
+  const std::string scene = SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml";
+  const auto run = [&](const std::filesystem::path& out, const std::string& extra = "") {
+    return run_seiche("run " + scene + " --output '" + out.string() + "' --set time.end=0.01 --quiet " + extra, dir);
+  };
+  std::ofstream(dir / "a_file") << "x";
+  auto r = run(dir / "a_file");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("exists and is not a folder"), std::string::npos) << r.err;
+  r = run(dir / "a_file" / "below");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot create the folder"), std::string::npos) << r.err;
+  r = run(dir / std::string(300, 'n'));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot create the folder"), std::string::npos) << r.err;
+  std::filesystem::create_directories(dir / "h5_is_dir" / "run.h5");
+  r = run(dir / "h5_is_dir", "--overwrite");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("exists and is not a file"), std::string::npos) << r.err;
+  std::filesystem::create_directories(dir / "xdmf_is_dir" / "plate.xdmf");
+  r = run(dir / "xdmf_is_dir");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("plate.xdmf' is a folder"), std::string::npos) << r.err;
+}
