@@ -178,12 +178,16 @@ void apply_override(YAML::Node& root, const std::string& assignment, std::set<st
     throw InputError("--set " + assignment + ": expected key.path=value");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw InputError("--set " + assignment + ": empty value; give a value (a default is restored by leaving the --set out)");
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception&) {
     value = YAML::Node(text);
   }
+  if (value.IsNull())
+    throw InputError("--set " + assignment + ": empty value; give a value (a default is restored by leaving the --set out)");
   const std::vector<PathToken> tokens = split_path(path);
   if (tokens.empty()) throw InputError("--set " + assignment + ": empty key path");
   YAML::Node current;
@@ -223,8 +227,10 @@ void apply_override(YAML::Node& root, const std::string& assignment, std::set<st
   overridden.insert(path);
 }
 
-// A key given twice in one mapping: yaml-cpp keeps both and reads the first.
-void refuse_duplicate_keys(const YAML::Node& node, const std::string& path, const std::string& source) {
+// A key given twice in one mapping (yaml-cpp keeps both and reads the
+// first), and a key with an empty value (read as absent, so an empty
+// `fluid:` made a dry run): both refused, with the line.
+void refuse_duplicate_and_empty_keys(const YAML::Node& node, const std::string& path, const std::string& source) {
   if (node.IsMap()) {
     std::map<std::string, int> first_line;
     for (const auto& kv : node) {
@@ -234,11 +240,14 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& path, cons
       if (!added)
         throw InputError(source + ":" + std::to_string(line) + ": " + join(path, key) + ": key given twice (first at line " +
                          std::to_string(it->second) + "); give it once");
-      refuse_duplicate_keys(kv.second, join(path, key), source);
+      if (kv.second.IsNull())
+        throw InputError(source + ":" + std::to_string(line) + ": " + join(path, key) +
+                         ": empty value; give a value or a section, or remove the key");
+      refuse_duplicate_and_empty_keys(kv.second, join(path, key), source);
     }
   } else if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i)
-      refuse_duplicate_keys(node[i], path + "[" + std::to_string(i) + "]", source);
+      refuse_duplicate_and_empty_keys(node[i], path + "[" + std::to_string(i) + "]", source);
   }
 }
 
@@ -258,7 +267,7 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::vector<st
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   if (!impl->root.IsMap()) throw InputError(source + ": the scene must be a YAML mapping (key: value) at the top level");
-  refuse_duplicate_keys(impl->root, "", source);
+  refuse_duplicate_and_empty_keys(impl->root, "", source);
   for (const auto& o : overrides) apply_override(impl->root, o, impl->overridden);
   return ConfigNode(impl, "");
 }

@@ -106,6 +106,10 @@ INSTANTIATE_TEST_SUITE_P(
                                         "  material: {youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}\n"
                                         "  integrator: [newmark]\n"),
              "", "scene.yaml:7: solid.integrator: expected a section of key: value pairs, got a list; keys here: theta, type"},
+        Case{"empty_section", kBase + "excitation:\n", "",
+             "scene.yaml:14: excitation: empty value; give a value or a section, or remove the key"},
+        Case{"set_empty_value", kBase, "--set time.end=",
+             "--set time.end=: empty value; give a value (a default is restored by leaving the --set out)"},
         Case{"not_yaml", replace(kBase, "tank: {length: 0.30, height: 0.25}", "tank: {length: 0.30, height: 0.25"),
              "", "scene.yaml:4: not valid YAML: end of map flow not found"}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.label); });
