@@ -41,6 +41,8 @@ std::vector<PathToken> split_path(const std::string& path) {
       const std::string number = path.substr(i + 1, close - i - 1);
       if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos)
         throw InputError("malformed key path '" + path + "': index '" + number + "' is not a non-negative integer");
+      if (number.size() > 6)
+        throw InputError("malformed key path '" + path + "': index " + number + " is larger than any list in a scene");
       PathToken t;
       t.index = std::stoi(number);
       tokens.push_back(t);

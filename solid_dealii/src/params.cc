@@ -30,9 +30,11 @@ MaterialParams read_material(const ConfigNode& n) {
   MaterialParams m;
   const std::string model = n.choice("model", {"saint_venant_kirchhoff", "neo_hookean"}, "saint_venant_kirchhoff");
   m.model = model == "neo_hookean" ? MaterialModel::neo_hookean : MaterialModel::saint_venant_kirchhoff;
-  m.youngs_modulus = n.number("youngs_modulus", 1.0e7, Range::positive());
+  // Bounds far outside any solid (1 Pa to 1e13 Pa, 1e-3 to 1e6 kg/m^3): past
+  // them the plate's matrices lose every digit and the run fails inside a solver.
+  m.youngs_modulus = n.number("youngs_modulus", 1.0e7, Range::closed(1.0, 1.0e13));
   m.poisson_ratio = n.number("poisson_ratio", 0.3, Range{0.0, 0.5, false, true});
-  m.density = n.number("density", 2000.0, Range::positive());
+  m.density = n.number("density", 2000.0, Range::closed(1.0e-3, 1.0e6));
   return m;
 }
 
@@ -105,8 +107,8 @@ PlateParams read_plate(const ConfigNode& n, int index, const MaterialParams& mat
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
       }))
     n.fail("name", "allowed: letters, digits and '_' (it becomes a time-series suffix)");
-  p.thickness = n.number("thickness", Range::positive());
-  p.height = n.number("height", Range::positive());
+  p.thickness = n.number("thickness", Range::closed(1.0e-6, 1.0e3));  // 1 um to 1 km
+  p.height = n.number("height", Range::closed(1.0e-6, 1.0e3));
   p.base_center = n.vec2("base_center");
   const auto el = n.integers("elements", 1, 1000, 2, 2);
   p.n_thickness = el[0];
