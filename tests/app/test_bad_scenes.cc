@@ -110,6 +110,11 @@ INSTANTIATE_TEST_SUITE_P(
              "scene.yaml:14: excitation: empty value; give a value or a section, or remove the key"},
         Case{"set_empty_value", kBase, "--set time.end=",
              "--set time.end=: empty value; give a value (a default is restored by leaving the --set out)"},
+        Case{"set_huge_index", kBase, "--set solid.plates[99999999999].thickness=1",
+             "malformed key path 'solid.plates[99999999999].thickness': index 99999999999 is larger than any list in "
+             "a scene"},
+        Case{"modulus_too_large", replace(kBase, "youngs_modulus: 1.0e7", "youngs_modulus: 1.0e308"), "",
+             "scene.yaml:6: solid.material.youngs_modulus: value 1.0e308: out of range; allowed: numbers in [1, 1e+13]"},
         Case{"not_yaml", replace(kBase, "tank: {length: 0.30, height: 0.25}", "tank: {length: 0.30, height: 0.25"),
              "", "scene.yaml:4: not valid YAML: end of map flow not found"}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.label); });
