@@ -1,6 +1,7 @@
 #include "coupled_builder.h"
 
 #include "seiche/coupler/coupled_model.h"
+#include "seiche/coupler/geometry.h"
 #include "seiche/fluid/fluid_model.h"
 #include "seiche/solid/solid.h"
 
@@ -29,7 +30,19 @@ std::shared_ptr<Model> build_coupled(const ConfigNode* solid, const ConfigNode* 
       parts.push_back({plate, plate});
     }
   }
-  for (const auto& wall : params.rigid_walls) polygons.push_back(wall.vertices);
+  // A rigid wall may not overlap a plate or another wall: the contact and
+  // the SPH boundaries assume each point of water sees one structure's face.
+  const std::size_t n_plates = polygons.size();
+  for (std::size_t k = 0; k < params.rigid_walls.size(); ++k) {
+    const auto& wall = params.rigid_walls[k];
+    for (std::size_t q = 0; q < polygons.size(); ++q) {
+      if (!coupling::polygons_overlap(wall.vertices, polygons[q])) continue;
+      const std::string other = q < n_plates ? "plate " + std::to_string(q) + " (solid.plates[" + std::to_string(q) + "])"
+                                             : "rigid wall '" + params.rigid_walls[q - n_plates].name + "'";
+      coupling->child("rigid_walls").elements()[k].fail("rigid wall '" + wall.name + "' overlaps " + other);
+    }
+    polygons.push_back(wall.vertices);
+  }
   const auto water = fluid::build_fluid(*fluid, common, polygons);
   return std::make_shared<coupling::CoupledModel>(coupling::FluidPart{water, water}, std::move(parts), params,
                                                   common.body_force);

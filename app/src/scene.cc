@@ -21,7 +21,9 @@ SceneCommon read_common(const ConfigNode& root, const std::string& file) {
   c.t_end = time.number("end", Range::positive());
   c.dt = time.number("dt", 0.0, Range::non_negative());
   c.dt_safety = time.number("dt_factor", 1.0, Range::left_open(0.0, 1.0));
-  c.body_force.gravity = root.vec2("gravity", Vec2(0.0, -9.81));
+  // Up to 100 g in each direction: far beyond any tank, and it keeps the
+  // sound speed (10 sqrt(g H)) and the time step finite.
+  c.body_force.gravity = root.vec2("gravity", Vec2(0.0, -9.81), Range::closed(-981.0, 981.0));
   const ConfigNode tank = root.child("tank");
   c.tank.length = tank.number("length", Range::positive());
   c.tank.height = tank.number("height", Range::positive());

@@ -179,4 +179,18 @@ bool segments_intersect(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Ve
   return false;
 }
 
+bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  const std::size_t na = a.size(), nb = b.size();
+  if (na < 3 || nb < 3) return false;
+  for (std::size_t i = 0; i < na; ++i)
+    for (std::size_t j = 0; j < nb; ++j)
+      if (segments_intersect(a[i], a[(i + 1) % na], b[j], b[(j + 1) % nb])) return true;
+  const auto loop = [](std::size_t n) {
+    std::vector<std::pair<int, int>> e;
+    for (std::size_t i = 0; i < n; ++i) e.emplace_back(static_cast<int>(i), static_cast<int>((i + 1) % n));
+    return e;
+  };
+  return point_in_boundary(a[0], b, loop(nb)) || point_in_boundary(b[0], a, loop(na));
+}
+
 }  // namespace seiche::coupling

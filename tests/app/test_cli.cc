@@ -5,6 +5,8 @@
 
 using seiche_test::run_seiche;
 using seiche_test::scratch;
+using seiche_test::slurp;
+using seiche_test::write_scene;
 
 TEST(Cli, HelpAndVersionExitZero) {
   const auto dir = scratch("help");
@@ -60,4 +62,28 @@ TEST(Cli, CheckAcceptsACouplingSectionWithoutStructures) {
     EXPECT_EQ(r.code, 0) << coupling << r.err;
     EXPECT_NE(r.out.find("coupler dt limit now: inf"), std::string::npos) << coupling << r.out;
   }
+}
+
+// A rigid wall overlapping a plate or another wall is an input error naming
+// both (issue 13, item 14).
+TEST(Cli, OverlappingStructuresAreRefused) {
+  const auto dir = scratch("check_overlap");
+  std::string text = slurp(SEICHE_SOURCE_DIR "/configs/wet_free_vibration.yaml");
+  const auto at = text.find("coupling: {");
+  ASSERT_NE(at, std::string::npos);
+  text = text.substr(0, at) +
+         "coupling:\n"
+         "  rigid_walls:\n"
+         "    - {name: block, shape: rectangle, corner: [0.14, 0.02], size: [0.02, 0.01]}\n"
+         "    - {name: block2, shape: rectangle, corner: [0.02, 0.02], size: [0.02, 0.01]}\n"
+         "    - {name: block3, shape: rectangle, corner: [0.03, 0.025], size: [0.02, 0.01]}\n";
+  const std::string scene = write_scene(dir, "overlap.yaml", text);
+  auto r = run_seiche("check '" + scene + "' --set fluid.dx=0.004", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("coupling.rigid_walls[0]: rigid wall 'block' overlaps plate 0 (solid.plates[0])"),
+            std::string::npos) << r.err;
+  r = run_seiche("check '" + scene + "' --set fluid.dx=0.004 --set coupling.rigid_walls[0].corner=[0.2,0.02]", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("coupling.rigid_walls[2]: rigid wall 'block3' overlaps rigid wall 'block2'"), std::string::npos)
+      << r.err;
 }

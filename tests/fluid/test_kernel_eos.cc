@@ -100,12 +100,17 @@ TEST(Eos, RoundTripAndHydrostatic) {
 }
 
 TEST(Eos, InternalEnergyIsIntegralOfPOverRhoSquared) {
-  const TaitEos eos(1000.0, 12.0, 7.0);
-  EXPECT_NEAR(eos.internal_energy(1000.0), 0.0, 1e-9);
-  for (double rho : {980.0, 1010.0, 1040.0}) {
-    const double e = 1e-4;
-    const double de = (eos.internal_energy(rho + e) - eos.internal_energy(rho - e)) / (2 * e);
-    EXPECT_NEAR(de, eos.pressure(rho) / (rho * rho), 1e-6);
-    EXPECT_GE(eos.internal_energy(rho), 0.0);  // minimum at rho0
+  // gamma = 1 (the isothermal limit, allowed by fluid.gamma) has its own
+  // closed form; 1 + 1e-9 checks that the general one meets it.
+  for (double gamma : {7.0, 1.0, 1.0 + 1e-9}) {
+    const TaitEos eos(1000.0, 12.0, gamma);
+    EXPECT_NEAR(eos.internal_energy(1000.0), 0.0, 1e-9);
+    for (double rho : {980.0, 1010.0, 1040.0}) {
+      const double e = 1e-4;
+      const double de = (eos.internal_energy(rho + e) - eos.internal_energy(rho - e)) / (2 * e);
+      EXPECT_NEAR(de, eos.pressure(rho) / (rho * rho), 1e-6) << "gamma " << gamma;
+      EXPECT_GE(eos.internal_energy(rho), 0.0);  // minimum at rho0
+      EXPECT_TRUE(std::isfinite(eos.internal_energy(rho)));
+    }
   }
 }

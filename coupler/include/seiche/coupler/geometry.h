@@ -90,4 +90,9 @@ bool point_in_boundary(const Vec2& p, const std::vector<Vec2>& points,
 /// endpoint counts as intersecting).
 bool segments_intersect(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1);
 
+/// True if two closed polygons (vertex lists) share interior: an edge of one
+/// crosses an edge of the other, or one lies inside the other. Outlines that
+/// only touch along an edge or at a corner count as overlapping too.
+bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+
 }  // namespace seiche::coupling

@@ -42,9 +42,14 @@ struct TaitEos {
   }
 
   /// e(rho) = B [ rho^(gamma-1) / ((gamma-1) rho0^gamma) + 1/rho - gamma / ((gamma-1) rho0) ] (J/kg), e(rho0) = 0.
+  // e = B [((rho/rho0)^(gamma-1) - 1) / ((gamma-1) rho0) + 1/rho - 1/rho0],
+  // the work of P against the specific volume from rho0; its limit at
+  // gamma = 1 is B [ln(rho/rho0) / rho0 + 1/rho - 1/rho0].
   double internal_energy(double rho) const {
     const double g1 = gamma - 1.0;
-    return stiffness() * (std::pow(rho / rho0, g1) / (g1 * rho0) + 1.0 / rho - gamma / (g1 * rho0));
+    const double l = std::log(rho / rho0);
+    const double term = g1 == 0.0 ? l : std::expm1(g1 * l) / g1;
+    return stiffness() * (term / rho0 + 1.0 / rho - 1.0 / rho0);
   }
 };
 
