@@ -86,8 +86,11 @@ class StopSignals {
     struct sigaction sa {};
     sa.sa_handler = note_stop_signal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
+    // A signal ignored on entry (SIGINT of a background job) stays ignored.
+    sigaction(SIGINT, nullptr, &old_int_);
+    sigaction(SIGTERM, nullptr, &old_term_);
+    if (old_int_.sa_handler != SIG_IGN) sigaction(SIGINT, &sa, nullptr);
+    if (old_term_.sa_handler != SIG_IGN) sigaction(SIGTERM, &sa, nullptr);
   }
   ~StopSignals() {
     sigaction(SIGINT, &old_int_, nullptr);
@@ -207,15 +210,16 @@ void run_scene(Scene& scene, const RunOptions& options) {
     }
     throw;
   }
+  const int stop_signal = signals.received();  // one arriving after the loop does not relabel a finished run
   progress.update(t, step, true);
   progress.done();
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
   writer.put("n_steps", static_cast<double>(step), "1");
   writer.put("wall_time_loop_s", wall, "s");
-  writer.put("wall_seconds_per_simulated_second", wall / std::max(t, 1e-300), "1");
+  writer.put("wall_seconds_per_simulated_second", t > 0.0 ? wall / t : 0.0, "1");
   ReportingMeta meta(writer);
   model.finish(meta, writer.times(), writer.series());
-  if (const int sig = signals.received()) {
+  if (const int sig = stop_signal) {
     const std::string name = sig == SIGINT ? "SIGINT" : "SIGTERM";
     std::ostringstream where;
     where << "at t = " << t << " s of " << t_end << " s, step " << step;

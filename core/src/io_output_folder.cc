@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -66,10 +67,24 @@ OutputFolder::OutputFolder(const std::string& dir, bool overwrite) {
   fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError("--output: cannot write in '" + dir + "': " + std::strerror(errno));
   if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    const std::string message = in_use_message(dir, fd_);
-    ::close(fd_);
-    fd_ = -1;
-    throw InputError(message);
+    if (errno == EWOULDBLOCK) {
+      const std::string message = in_use_message(dir, fd_);
+      ::close(fd_);
+      fd_ = -1;
+      throw InputError(message);
+    }
+    // A file system without locks (some network mounts): run unguarded.
+    std::fprintf(stderr, "seiche: warning: cannot lock '%s' (%s); two runs into this folder would not be stopped\n",
+                 lock.c_str(), std::strerror(errno));
+  }
+  if (overwrite) {
+    // The sidecars of the run being replaced would list its snapshots.
+    for (const auto& entry : fs::directory_iterator(d, ec)) {
+      const std::string name = entry.path().filename().string();
+      const bool sidecar = entry.path().extension() == ".xdmf" ||
+                           (name.size() > 9 && name.compare(name.size() - 9, 9, ".xdmf.tmp") == 0);
+      if (sidecar && entry.is_regular_file(ec)) fs::remove(entry.path(), ec);
+    }
   }
   const std::string pid = std::to_string(getpid());
   if (ftruncate(fd_, 0) != 0 || pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {

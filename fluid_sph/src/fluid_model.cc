@@ -153,9 +153,10 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
   // structure spans, the layers it covers stay empty. Each piece has a whole
   // number of cells of about dx. So every face has its first particles dx/2
   // away, as a tank wall has, instead of a gap of up to one dx that the water
-  // falls into at the start. A face closer than dx/2 to the box's top or
-  // bottom or to another cut cuts only the strip it bounds (the sliver beside
-  // it stays empty there and nowhere else).
+  // falls into at the start. A face closer than 1.5 dx to the box's top or
+  // bottom or to another cut cuts only the strip it bounds: a common layer
+  // that thin would hold one row of a spacing far from dx across the whole
+  // box (a sliver thinner than dx/2 stays empty, in that strip only).
   const double tol = 1e-3 * dx;
   std::vector<std::pair<Vec2, Vec2>> boxes;
   for (const auto& poly : structures) {
@@ -176,7 +177,7 @@ void FluidModel::generate_particles(const std::vector<std::vector<Vec2>>& struct
     std::vector<double> layer_cuts;
     for (double c : y_cuts) {
       const double below = layer_cuts.empty() ? box.lo.y() : layer_cuts.back();
-      if (c - below >= 0.5 * dx && box.hi.y() - c >= 0.5 * dx) layer_cuts.push_back(c);
+      if (c - below >= 1.5 * dx && box.hi.y() - c >= 1.5 * dx) layer_cuts.push_back(c);
     }
     const auto layers = split_interval(box.lo.y(), box.hi.y(), layer_cuts, tol);
     auto cells = [dx](double a, double b) { return std::max(1, static_cast<int>(std::lround((b - a) / dx))); };

@@ -95,7 +95,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"set_malformed", kBase, "--set time.end",
              "--set time.end: expected key.path=value"},
         Case{"gravity_wrong_size", kBase + "gravity: [0]\n", "",
-             "scene.yaml:14: gravity: value [0]: expected a list of 2 numbers in (-inf, inf)"},
+             "scene.yaml:14: gravity: value [0]: expected a list of 2 numbers in [-981, 981]"},
         Case{"duplicate_key", replace(kBase, "      height: 0.08\n", "      height: 0.08\n      height: 0.3\n"), "",
              "scene.yaml:11: solid.plates[0].height: key given twice (first at line 10); give it once"},
         Case{"duplicate_section", kBase + "time: {end: 1.0}\n", "",

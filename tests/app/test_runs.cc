@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <thread>
 
 #include "cli_harness.h"
@@ -66,8 +67,10 @@ TEST(Runs, AFolderThatHoldsARunIsRefusedUnlessOverwrite) {
   EXPECT_NE(r.err.find("--overwrite"), std::string::npos) << r.err;
   EXPECT_EQ(std::filesystem::last_write_time(h5), before);
   EXPECT_EQ(read_meta_text(h5, "status"), "completed");
+  std::ofstream(out / "particles.xdmf") << "<Xdmf/>";  // a sidecar of a run with water
   r = run_seiche(run + " --overwrite --set time.end=0.02", dir);
   EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "particles.xdmf")) << "the replaced run's sidecars go with it";
   EXPECT_NEAR(read_series(h5, "time").back(), 0.02, 1e-12);
   r = run_seiche("check " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --overwrite", dir);
   EXPECT_EQ(r.code, 2);
@@ -104,6 +107,19 @@ bool wait_for_rows(const std::string& h5, double t_min) {
   return false;
 }
 
+// Kills and reaps the child unless the test reaped it: a failed assertion
+// must not leave a 1000 s run going.
+struct ChildGuard {
+  pid_t pid;
+  bool reaped = false;
+  ~ChildGuard() {
+    if (pid > 0 && !reaped) {
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+    }
+  }
+};
+
 }  // namespace
 
 // SIGTERM (and SIGINT, the same path) ends the step, writes everything with
@@ -117,6 +133,7 @@ TEST(Runs, SigtermStopsCleanlyAndARunningFolderIsRefused) {
                                   "--set", "time.end=1000", "--set", "output.flush_interval_s=0.1"},
                                  dir);
   ASSERT_GT(pid, 0);
+  ChildGuard guard{pid};
   ASSERT_TRUE(wait_for_rows(h5, 0.01)) << slurp(dir / "stderr.txt");
   const auto second = dir / "second";
   std::filesystem::create_directories(second);
@@ -128,6 +145,7 @@ TEST(Runs, SigtermStopsCleanlyAndARunningFolderIsRefused) {
   ASSERT_EQ(kill(pid, SIGTERM), 0);
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  guard.reaped = true;
   ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   EXPECT_EQ(WEXITSTATUS(status), 143);
   const std::string err = slurp(dir / "stderr.txt");
@@ -171,6 +189,10 @@ TEST(Runs, AFullDiskStopsTheRunWithItsRowsReadable) {
   std::filesystem::create_directories(disk);
   if (std::system(("mount -t tmpfs -o size=1m tmpfs '" + disk.string() + "' 2>/dev/null").c_str()) != 0)
     GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  struct Unmount {
+    std::string path;
+    ~Unmount() { EXPECT_EQ(std::system(("umount '" + path + "'").c_str()), 0) << "left mounted: " << path; }
+  } unmount{disk.string()};
   const auto out = disk / "o";
   const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --output '" + out.string() +
                                 "' --set output.flush_interval_s=0.2 --quiet",
@@ -179,7 +201,6 @@ TEST(Runs, AFullDiskStopsTheRunWithItsRowsReadable) {
   const auto t = read_series(h5, "time");
   const auto x = read_series(h5, "tip_displacement_x");
   const std::string status = read_meta_text(h5, "status");
-  std::system(("umount '" + disk.string() + "'").c_str());
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("is full"), std::string::npos) << r.err;
   EXPECT_EQ(status.rfind("failed: the disk holding", 0), 0u) << status;

@@ -124,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"PoissonHalf", edit("poisson_ratio: 0.3", "poisson_ratio: 0.5"), 
                 "<string>:3: solid.material.poisson_ratio: value 0.5: out of range; allowed: numbers in [0, 0.5)"},
         BadCase{"NegativeModulus", edit("youngs_modulus: 1.0e7", "youngs_modulus: -1.0e7"), 
-                "<string>:3: solid.material.youngs_modulus: value -1.0e7: out of range; allowed: numbers in (0, inf)"},
+                "<string>:3: solid.material.youngs_modulus: value -1.0e7: out of range; allowed: numbers in [1, 1e+13]"},
         BadCase{"ThetaBelowStability", edit("theta: 1.42", "theta: 1.2"), 
                 "<string>:4: solid.integrator.theta: value 1.2: out of range; allowed: numbers in [1.37, 2]"},
         BadCase{"ThetaWithNewmark", edit("type: wilson_theta", "type: newmark"), 
