@@ -183,7 +183,6 @@ void run_scene(Scene& scene, const RunOptions& options) {
   Progress progress(t_end, options.quiet);
   try {
     model.start();  // settles the water (fluid.settle_time) before the first row
-    if (!fixed) dt = scene.common.dt_safety * model.stable_dt();
     maybe_output(false);
     while (t < t_end - eps && !signals.received()) {
       if (!fixed) dt = scene.common.dt_safety * model.stable_dt();

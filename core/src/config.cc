@@ -180,15 +180,13 @@ void apply_override(YAML::Node& root, const std::string& assignment, std::set<st
     throw InputError("--set " + assignment + ": expected key.path=value");
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  if (text.find_first_not_of(" \t") == std::string::npos)
-    throw InputError("--set " + assignment + ": empty value; give a value (a default is restored by leaving the --set out)");
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception&) {
     value = YAML::Node(text);
   }
-  if (value.IsNull())
+  if (value.IsNull())  // empty, blank, `null` or `~`
     throw InputError("--set " + assignment + ": empty value; give a value (a default is restored by leaving the --set out)");
   const std::vector<PathToken> tokens = split_path(path);
   if (tokens.empty()) throw InputError("--set " + assignment + ": empty key path");

@@ -19,6 +19,10 @@ namespace seiche {
 
 namespace {
 
+// Takes the lock on `fd` without waiting: 0 when taken, EWOULDBLOCK when
+// another process holds it, another errno when the file system has no locks.
+int try_lock(int fd) { return flock(fd, LOCK_EX | LOCK_NB) == 0 ? 0 : errno; }
+
 std::string in_use_message(const std::string& dir, int fd) {
   char buf[32] = {0};
   const ssize_t n = pread(fd, buf, sizeof buf - 1, 0);
@@ -39,7 +43,7 @@ OutputFolder::OutputFolder(const std::string& dir, bool overwrite) {
   if (fs::exists(lock, ec)) {
     const int fd = ::open(lock.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd >= 0) {
-      const bool busy = flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+      const bool busy = try_lock(fd) == EWOULDBLOCK;
       const std::string message = busy ? in_use_message(dir, fd) : std::string();
       ::close(fd);
       if (busy) throw InputError(message);
@@ -66,23 +70,21 @@ OutputFolder::OutputFolder(const std::string& dir, bool overwrite) {
     throw InputError("--output: cannot write in '" + dir + "': " + std::strerror(errno));
   fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError("--output: cannot write in '" + dir + "': " + std::strerror(errno));
-  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    if (errno == EWOULDBLOCK) {
-      const std::string message = in_use_message(dir, fd_);
-      ::close(fd_);
-      fd_ = -1;
-      throw InputError(message);
-    }
-    // A file system without locks (some network mounts): run unguarded.
-    std::fprintf(stderr, "seiche: warning: cannot lock '%s' (%s); two runs into this folder would not be stopped\n",
-                 lock.c_str(), std::strerror(errno));
+  const int lock_error = try_lock(fd_);
+  if (lock_error == EWOULDBLOCK) {
+    const std::string message = in_use_message(dir, fd_);
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(message);
   }
+  if (lock_error != 0)  // a file system without locks (some network mounts): run unguarded
+    std::fprintf(stderr, "seiche: warning: cannot lock '%s' (%s); two runs into this folder would not be stopped\n",
+                 lock.c_str(), std::strerror(lock_error));
   if (overwrite) {
     // The sidecars of the run being replaced would list its snapshots.
     for (const auto& entry : fs::directory_iterator(d, ec)) {
-      const std::string name = entry.path().filename().string();
-      const bool sidecar = entry.path().extension() == ".xdmf" ||
-                           (name.size() > 9 && name.compare(name.size() - 9, 9, ".xdmf.tmp") == 0);
+      const fs::path& p = entry.path();
+      const bool sidecar = p.extension() == ".xdmf" || (p.extension() == ".tmp" && p.stem().extension() == ".xdmf");
       if (sidecar && entry.is_regular_file(ec)) fs::remove(entry.path(), ec);
     }
   }

@@ -74,6 +74,10 @@ struct RunWriter::Impl {
 
   static constexpr hsize_t kChunk = 4096;  // values per chunk of a time series
 
+  // Components a field is stored with: 2D vectors get a zero z, so that
+  // ParaView reads them as vectors.
+  static int stored_components(const Field& f) { return f.n_components == 2 ? 3 : f.n_components; }
+
   // Stops the run before a write the disk cannot hold: HDF5 that runs out of
   // space halfway through a flush leaves a file whose last records do not
   // read back. `bytes` is what the write allocates; the margin keeps room
@@ -304,8 +308,8 @@ void RunWriter::snapshot(const std::vector<Snapshot>& snapshots, double time) {
   double bytes = 0.0;
   for (const Snapshot& s : snapshots) {
     std::size_t values = 2 * s.points.size() + 4 * s.quads.size();
-    for (const Field& f : s.point_fields) values += (f.n_components == 2 ? 3 : f.n_components) * s.points.size();
-    for (const Field& f : s.cell_fields) values += static_cast<std::size_t>(f.n_components) * s.quads.size();
+    for (const Field& f : s.point_fields) values += Impl::stored_components(f) * s.points.size();
+    for (const Field& f : s.cell_fields) values += Impl::stored_components(f) * s.quads.size();
     bytes += 8.0 * static_cast<double>(values) + 4096.0 * (3 + s.point_fields.size() + s.cell_fields.size());
   }
   I.ensure_space(bytes, "the snapshot");
@@ -353,7 +357,7 @@ void RunWriter::snapshot(const std::vector<Snapshot>& snapshots, double time) {
         }
         H5Handle set(H5Dopen2(g, f.name.c_str(), H5P_DEFAULT), H5Dclose);
         write_string_attribute(set, "units", f.units);
-        out.emplace_back(f.name, f.n_components == 2 ? 3 : f.n_components);
+        out.emplace_back(f.name, Impl::stored_components(f));
       }
     };
     write_fields(s.point_fields, s.points.size(), rec.point_fields);

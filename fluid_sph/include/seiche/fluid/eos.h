@@ -41,10 +41,9 @@ struct TaitEos {
     return c0 * std::pow(ratio, 0.5 * (gamma - 1.0));
   }
 
-  /// e(rho) = B [ rho^(gamma-1) / ((gamma-1) rho0^gamma) + 1/rho - gamma / ((gamma-1) rho0) ] (J/kg), e(rho0) = 0.
-  // e = B [((rho/rho0)^(gamma-1) - 1) / ((gamma-1) rho0) + 1/rho - 1/rho0],
-  // the work of P against the specific volume from rho0; its limit at
-  // gamma = 1 is B [ln(rho/rho0) / rho0 + 1/rho - 1/rho0].
+  /// e(rho) = B [((rho/rho0)^(gamma-1) - 1) / ((gamma-1) rho0) + 1/rho - 1/rho0] (J/kg), e(rho0) = 0:
+  /// the work of P against the specific volume from rho0. Its limit at
+  /// gamma = 1 is B [ln(rho/rho0) / rho0 + 1/rho - 1/rho0].
   double internal_energy(double rho) const {
     const double g1 = gamma - 1.0;
     const double l = std::log(rho / rho0);
