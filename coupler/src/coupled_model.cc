@@ -2,7 +2,6 @@
 #include "seiche/coupler/coupled_model.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <ostream>
@@ -11,20 +10,6 @@
 #include "seiche/coupler/geometry.h"
 
 namespace seiche::coupling {
-
-namespace {
-// Adds the wall time of its scope to a counter.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& sink) : sink_(sink), t0_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-  }
- private:
-  double& sink_;
-  std::chrono::steady_clock::time_point t0_;
-};
-}  // namespace
 
 double boundary_thickness(const Structure& s) {
   const std::size_t n = s.n_boundary_nodes();
@@ -169,10 +154,10 @@ double CoupledModel::kinetic_energy_fluid() const {
 
 double CoupledModel::detector_options_tolerance() const { return DetectionOptions{}.tolerance; }
 
-double CoupledModel::solve_blocks(double t, double dt, const std::vector<double>& masses,
-                                  std::vector<Vec2>& dx) {
+double CoupledModel::solve_blocks(double t, double dt) {
+  const std::vector<double>& masses = fluid_.particles->masses();
   lambda_.assign(contacts_.size(), 0.0);
-  dx.assign(contacts_.size(), Vec2::Zero());
+  corrections_.assign(contacts_.size(), Vec2::Zero());
   report_.n_active = 0;
   double moved = 0.0;  // largest change of a boundary node by the re-solve (m)
   // One block per structure: an invader touches one structure only, so the
@@ -192,8 +177,7 @@ double CoupledModel::solve_blocks(double t, double dt, const std::vector<double>
     opts.max_active_set_iterations = params_.active_set_max_iterations;
     BlockSolution sol;
     try {
-      ScopedTimer timer(timing_.block);
-      sol = solve_invader_block(mine, masses, dt, s, loads_[k], opts);
+      sol = StepTiming::time(timing_.block, [&] { return solve_invader_block(mine, masses, dt, s, loads_[k], opts); });
     } catch (const RunError& e) {
       throw RunError(e.what(), "coupler, structure " + s.name(), t);
     }
@@ -201,14 +185,11 @@ double CoupledModel::solve_blocks(double t, double dt, const std::vector<double>
     report_.n_active += sol.n_active;
     for (std::size_t q = 0; q < ids.size(); ++q) {
       lambda_[ids[q]] = sol.lambda[q];
-      dx[ids[q]] = sol.particle_dx[q];
+      corrections_[ids[q]] = sol.particle_dx[q];
     }
     std::vector<Vec2> before(s.n_boundary_nodes());
     for (std::size_t n = 0; n < before.size(); ++n) before[n] = s.position(static_cast<int>(n));
-    {
-      ScopedTimer timer(timing_.structure);
-      s.solve_step(t, dt, with_pressure(k, sol.loads));
-    }
+    StepTiming::time(timing_.structure, [&] { s.solve_step(t, dt, with_pressure(k, sol.loads)); });
     for (std::size_t n = 0; n < before.size(); ++n)
       moved = std::max(moved, (s.position(static_cast<int>(n)) - before[n]).norm());
     for (const NodalLoad& l : sol.loads) report_.force[k] += l.force;
@@ -242,64 +223,76 @@ bool CoupledModel::merge_contacts(const std::vector<Contact>& found, const std::
   return added;
 }
 
+// ---------------------------------------------------------------------------
+// The coupled step [t, t + dt]. This list is the one statement of the step's
+// order: interfaces.h, coupled_model.h and docs/coupler.md refer to it.
 void CoupledModel::step(double t, double dt) {
-  ParticleSystem& fluid = *fluid_.particles;
-  // 1-2: trial states of both sides; the structures start from last step's
-  // contact loads, so the block only has to find the change.
-  {
-    ScopedTimer timer(timing_.fluid);
-    fluid.begin_step(t, dt);
-  }
+  const StepTiming::Step timed(timing_);
+  predict(t, dt);               // 1-2. trial states: the water drifts; the structures under P(t) and f0
+  detect_invaders();            // 3.   swept particle-edge tests against the trial states
+  solve_invader_blocks(t, dt);  // 4-5. Eq. 14 per structure, structures re-solved, until no new invader
+  measure_residual_overlap();   //      what the structures' nonlinear solve left
+  if (params_.energy_budget)
+    energy_.add_contact_step(*fluid_.particles, contacts_, lambda_, corrections_, structure_ptrs_, loads_,
+                             body_force_.gravity,
+                             0.5 * (body_force_.excitation->acceleration(t) +
+                                    body_force_.excitation->acceleration(t + dt)),
+                             dt);
+  correct_invaders(dt);         // 6.   invaders moved out; lambda n for the final kick
+  final_kick(t, dt);            // 7.   barriers at the trial states; the water's final kick and P(t + dt)
+  transfer_wall_load(t, dt);    // 8.   structures re-solved with P sampled by their load_weights
+  if (params_.energy_budget) energy_.add_wall_load(structure_ptrs_, pressure_loads_);
+  accept();                     // 9.   the report; structures accept; barriers at the accepted state
+}
+
+void CoupledModel::predict(double t, double dt) {
+  StepTiming::time(timing_.fluid, [&] { fluid_.particles->begin_step(t, dt); });
   // The water's wall-image load of the last force pass (at t) is the
   // predictor of the step; the structures' trial state, which the water's
-  // final force pass sees, is solved with it. Step 8 re-solves them with the
-  // load at t + dt. (Extrapolating the predictor from t - dt and t made the
-  // barrier the water sees jitter with the particle noise of the load: the
-  // water gained 0.15 J/m in 2 s of the undamped wet free vibration.)
+  // final force pass sees, is solved with it, and with last step's contact
+  // loads, so the block only has to find the change. transfer_wall_load
+  // re-solves them with the load at t + dt. (Extrapolating the predictor
+  // from t - dt and t made the barrier the water sees jitter with the
+  // particle noise of the load: the water gained 0.15 J/m in 2 s of the
+  // undamped wet free vibration.)
   collect_pressure_loads();
-  {
-    ScopedTimer timer(timing_.structure);
+  StepTiming::time(timing_.structure, [&] {
     for (std::size_t k = 0; k < structures_.size(); ++k) {
       pressure_loads_[k] = pressure_now_[k];
       structures_[k].structure->solve_step(t, dt, with_pressure(k, loads_[k]));
     }
-  }
-  const auto t_other = std::chrono::steady_clock::now();
-  const double t_parts = timing_.structure + timing_.block + timing_.detection;
+  });
+}
 
-  // 3: invaders.
-  {
-    ScopedTimer timer(timing_.detection);
-    detector_.detect(structure_ptrs_, fluid, contacts_);
-  }
+void CoupledModel::detect_invaders() {
+  StepTiming::time(timing_.detection, [&] { detector_.detect(structure_ptrs_, *fluid_.particles, contacts_); });
   report_ = CouplingStepReport{};
   report_.force.assign(structures_.size(), Vec2::Zero());
   report_.pressure_force.assign(structures_.size(), Vec2::Zero());
   report_.n_invaders = static_cast<int>(contacts_.size());
   for (const Contact& c : contacts_) report_.max_overlap = std::max(report_.max_overlap, c.depth);
+}
 
-  // 4-5, in passes: the structure re-solved under the block's loads moves,
-  // and where loads were removed it can sweep over particles that were not
-  // invaders of the predictor state. Detect again against the new trial state
-  // and solve the block again with the union, until no new invader appears.
-  const auto& masses = fluid.masses();
-  std::vector<Vec2> dx;
-  std::vector<Contact> found;
+void CoupledModel::solve_invader_blocks(double t, double dt) {
+  // In passes: the structure re-solved under the block's loads moves, and
+  // where loads were removed it can sweep over particles that were not
+  // invaders of the predictor state. Detect again against the new trial
+  // state and solve the block again with the union, until no new invader
+  // appears.
   for (int pass = 0;; ++pass) {
     ++report_.contact_passes;
-    const double moved = solve_blocks(t, dt, masses, dx);
+    const double moved = solve_blocks(t, dt);
     if (pass + 1 >= params_.contact_passes || moved <= detector_options_tolerance()) break;
-    {
-      ScopedTimer timer(timing_.detection);
-      detector_.detect(structure_ptrs_, fluid, found);
-    }
-    if (!merge_contacts(found, fluid.positions())) break;
+    StepTiming::time(timing_.detection, [&] { detector_.detect(structure_ptrs_, *fluid_.particles, found_); });
+    if (!merge_contacts(found_, fluid_.particles->positions())) break;
   }
   report_.n_invaders = static_cast<int>(contacts_.size());
+}
 
-  // Residual overlap against the structures' final trial state (the
-  // structure's nonlinear solve differs from its linear compliance).
-  const auto& x_trial = fluid.positions();
+void CoupledModel::measure_residual_overlap() {
+  // Against the structures' final trial state (the structure's nonlinear
+  // solve differs from its linear compliance).
+  const auto& x_trial = fluid_.particles->positions();
   for (std::size_t j = 0; j < contacts_.size(); ++j) {
     if (lambda_[j] == 0.0) continue;
     const Contact& c = contacts_[j];
@@ -308,59 +301,26 @@ void CoupledModel::step(double t, double dt) {
     const Vec2 n = edge_normal(xa, xb);
     const Vec2 foot = (1.0 - c.eta) * xa + c.eta * xb;
     report_.max_residual_overlap =
-        std::max(report_.max_residual_overlap, -n.dot(x_trial[c.particle] + dx[j] - foot));
+        std::max(report_.max_residual_overlap, -n.dot(x_trial[c.particle] + corrections_[j] - foot));
   }
+}
 
-  // Energy bookkeeping on the final positions of the step (before end_step).
-  if (params_.energy_budget) {
-    const auto& x0 = fluid.positions_old();
-    std::vector<Vec2> shift(x_trial.size(), Vec2::Zero());
-    for (std::size_t j = 0; j < contacts_.size(); ++j) shift[contacts_[j].particle] = dx[j];
-    const Vec2 g = body_force_.gravity;
-    const double a_table = 0.5 * (body_force_.excitation->acceleration(t) +
-                                  body_force_.excitation->acceleration(t + dt));
-    double w_g = 0.0, w_table = 0.0;
-    for (std::size_t i = 0; i < x_trial.size(); ++i) {
-      const Vec2 d = x_trial[i] + shift[i] - x0[i];
-      w_g += masses[i] * g.dot(d);
-      w_table += -masses[i] * a_table * d.x();
-    }
-    energy_.work_gravity_fluid += w_g;
-    energy_.work_table_fluid += w_table;
-    // Work of a force held over a leap-frog step: f . v_{n+1/2} dt, with the
-    // half-step velocity after the correction (not the displacement, which
-    // also holds the fluid's XSPH shift that the kinetic energy does not see).
-    const auto& v_half = fluid.velocities();
-    for (std::size_t j = 0; j < contacts_.size(); ++j) {
-      if (lambda_[j] == 0.0) continue;
-      const std::size_t i = contacts_[j].particle;
-      energy_.work_contact_fluid += lambda_[j] * dt * contacts_[j].normal.dot(v_half[i] + dx[j] / dt);
-    }
-    for (std::size_t k = 0; k < structures_.size(); ++k) {
-      const Structure& s = *structure_ptrs_[k];
-      for (const NodalLoad& l : loads_[k])
-        energy_.work_contact_structures += l.force.dot(s.position(l.node) - s.position_old(l.node));
-    }
-  }
-
-  // 6: corrections and the contact force for the final kick.
+void CoupledModel::correct_invaders(double dt) {
+  ParticleSystem& fluid = *fluid_.particles;
   for (std::size_t j = 0; j < contacts_.size(); ++j) {
     if (lambda_[j] == 0.0) continue;
-    fluid.correct(contacts_[j].particle, dx[j], dx[j] / dt);
+    fluid.correct(contacts_[j].particle, corrections_[j], corrections_[j] / dt);
     fluid.add_force(contacts_[j].particle, lambda_[j] * contacts_[j].normal);
   }
+}
 
-  // 7: barriers at the structures' trial state, final kick of the water.
+void CoupledModel::final_kick(double t, double dt) {
   set_barriers();
-  // Everything since the structures' first solve that is not detection,
-  // block or structure time is the coupler's bookkeeping.
-  const double t_since = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_other).count();
-  timing_.other += t_since - (timing_.structure + timing_.block + timing_.detection - t_parts);
-  {
-    ScopedTimer timer(timing_.fluid);
-    fluid.end_step(t, dt);
-  }
-  // 8: the water's wall-image load at t + dt is now known. Each structure is
+  StepTiming::time(timing_.fluid, [&] { fluid_.particles->end_step(t, dt); });
+}
+
+void CoupledModel::transfer_wall_load(double t, double dt) {
+  // The water's wall-image load at t + dt is now known. Each structure is
   // solved again with the load its time scheme samples, old * P(t) + now *
   // P(t + dt) (Structure::load_weights; Wilson-theta extrapolates to
   // t + theta dt). Any other sampling lags the water's restoring push behind
@@ -369,8 +329,7 @@ void CoupledModel::step(double t, double dt) {
   collect_pressure_loads();
   for (int pass = 0;; ++pass) {
     bool loaded = false;  // does the water load any structure through its images?
-    {
-      ScopedTimer timer(timing_.structure);
+    StepTiming::time(timing_.structure, [&] {
       for (std::size_t k = 0; k < structures_.size(); ++k) {
         if (pressure_prev_[k].empty() && pressure_now_[k].empty()) continue;
         loaded = true;
@@ -379,38 +338,29 @@ void CoupledModel::step(double t, double dt) {
         sample_pressure(k, w.old, pressure_prev_[k], w.now, pressure_now_[k]);
         s.solve_step(t, dt, with_pressure(k, loads_[k]));
       }
-    }
+    });
     if (pass >= params_.load_iterations || !loaded) break;
     // Load passes (coupling.load_iterations): the water's last force pass
     // redone against the structures' new trial state gives a new load at
     // t + dt, and the structures are solved again with it.
     set_barriers();
-    bool redone = false;
-    {
-      ScopedTimer timer(timing_.fluid);
-      redone = fluid.redo_final_pass(t, dt);
-    }
+    const bool redone = StepTiming::time(timing_.fluid, [&] { return fluid_.particles->redo_final_pass(t, dt); });
     if (!redone) break;
     collect_pressure_loads();
     ++report_.load_passes;
   }
-  {
-    ScopedTimer timer(timing_.structure);
-    for (std::size_t k = 0; k < structures_.size(); ++k) {
-      report_.pressure_force[k] = Vec2::Zero();
-      if (pressure_loads_[k].empty()) continue;
-      const Structure& s = *structure_ptrs_[k];
-      Vec2 total = Vec2::Zero();
-      for (const NodalLoad& l : pressure_loads_[k]) {
-        total += l.force;
-        if (params_.energy_budget)
-          energy_.work_pressure_structures += l.force.dot(s.position(l.node) - s.position_old(l.node));
-      }
-      report_.pressure_force[k] = total;
-    }
-    set_barriers();
-    for (auto& p : structures_) p.structure->accept_step();
+}
+
+void CoupledModel::accept() {
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    Vec2 total = Vec2::Zero();
+    for (const NodalLoad& l : pressure_loads_[k]) total += l.force;
+    report_.pressure_force[k] = total;
   }
+  set_barriers();
+  StepTiming::time(timing_.structure, [&] {
+    for (auto& p : structures_) p.structure->accept_step();
+  });
 }
 
 void CoupledModel::record(TimeSeriesSink& out) const {
@@ -430,18 +380,7 @@ void CoupledModel::record(TimeSeriesSink& out) const {
     out.put("pressure_force_x" + suffix, "N/m", report_.pressure_force[k].x());
     out.put("pressure_force_y" + suffix, "N/m", report_.pressure_force[k].y());
   }
-  if (params_.energy_budget) {
-    out.put("kinetic_energy_fluid", "J/m", kinetic_energy_fluid());
-    out.put("work_gravity_fluid", "J/m", energy_.work_gravity_fluid);
-    out.put("work_table_fluid", "J/m", energy_.work_table_fluid);
-    out.put("work_contact_fluid", "J/m", energy_.work_contact_fluid);
-    out.put("work_contact_structures", "J/m", energy_.work_contact_structures);
-    out.put("work_pressure_structures", "J/m", energy_.work_pressure_structures);
-    // The contact removes the normal relative velocity of an invader: it is
-    // inelastic and this is what it dissipates.
-    out.put("contact_dissipation", "J/m",
-            -(energy_.work_contact_fluid + energy_.work_contact_structures));
-  }
+  if (params_.energy_budget) energy_.record(out, kinetic_energy_fluid());
 }
 
 std::vector<Snapshot> CoupledModel::snapshots() const {

@@ -2,18 +2,8 @@
 // node-to-line contact (paper section 2.3, docs/physics.md section 4), as one
 // seiche::Model for the application's time loop.
 //
-// One step [t, t + dt] in the order fixed by interfaces.h:
-//   1. fluid.begin_step             first half kick and drift (trial positions)
-//   2. structure.solve_step(f0)     each structure, with last step's contact loads
-//                                   f0 and the water's wall load P(t) as predictor
-//   3. detection                    swept particle vs. boundary edge (detection.h)
-//   4. invader block                per structure, Schur complement (invader_block.h)
-//   5. structure.solve_step(f)      again with the block's contact loads, if changed
-//   6. fluid.correct(i, dx, dx/dt), fluid.add_force(i, lambda n)
-//   7. fluid.set_barriers(edges), fluid.end_step (the water's load P(t + dt))
-//   8. structure.solve_step(f + w_old P(t) + w_new P(t + dt)) with the
-//      structure's load_weights; coupling.load_iterations times: barriers,
-//      fluid.redo_final_pass, solve again; structure.accept_step
+// One step [t, t + dt] is the list of named phases in CoupledModel::step
+// (coupled_model.cc), the one statement of its order.
 // The correction and the force are consistent with the leap-frog step: a
 // force lambda n held over the step adds dt/2 lambda/m to the half-step
 // velocity (moving the particle by dt^2 lambda / (2 m) = dx in the drift) and
@@ -30,9 +20,11 @@
 #include "seiche/core/model.h"
 #include "seiche/core/scene.h"
 #include "seiche/coupler/detection.h"
+#include "seiche/coupler/energy_budget.h"
 #include "seiche/coupler/interfaces.h"
 #include "seiche/coupler/invader_block.h"
 #include "seiche/coupler/rigid_wall.h"
+#include "seiche/coupler/step_timing.h"
 
 namespace seiche {
 class ConfigNode;
@@ -125,33 +117,29 @@ class CoupledModel final : public Model {
   const Structure& structure(std::size_t k) const { return *structures_[k].structure; }
   const ParticleSystem& particles() const { return *fluid_.particles; }
 
-  /// Cumulative work (J/m) since t = 0.
-  struct EnergyBudget {
-    double work_gravity_fluid = 0.0;     ///< of gravity on the water
-    double work_table_fluid = 0.0;       ///< of the table's inertial force on the water
-    double work_contact_fluid = 0.0;     ///< of the contact forces on the water
-    double work_contact_structures = 0.0;///< of the contact loads on the structures
-    double work_pressure_structures = 0.0;///< of the water's pressure (wall-image) loads on the structures
-  };
+  /// Cumulative work (J/m) since t = 0 (energy_budget.h).
   const EnergyBudget& energy() const { return energy_; }
   /// Wall-clock seconds spent since construction, by part of the step.
-  struct Timing {
-    double fluid = 0.0;       ///< begin_step + end_step of the particle system
-    double structure = 0.0;   ///< solve_step + accept_step of the structures
-    double detection = 0.0;   ///< ContactDetector::detect (all passes)
-    double block = 0.0;       ///< invader blocks (including the compliance calls)
-    double other = 0.0;       ///< corrections, energy budget, barriers
-  };
-  const Timing& timing() const { return timing_; }
+  const StepTiming& timing() const { return timing_; }
   /// Kinetic energy of the water (J/m), from the particle system.
   double kinetic_energy_fluid() const;
 
  private:
   void set_barriers();
   double detector_options_tolerance() const;
-  /// Blocks of all structures for contacts_, structures re-solved under the
-  /// new loads; returns the largest boundary-node move of the re-solves (m).
-  double solve_blocks(double t, double dt, const std::vector<double>& masses, std::vector<Vec2>& dx);
+  // The phases of step(), in its order.
+  void predict(double t, double dt);
+  void detect_invaders();
+  void solve_invader_blocks(double t, double dt);
+  void measure_residual_overlap();
+  void correct_invaders(double dt);
+  void final_kick(double t, double dt);
+  void transfer_wall_load(double t, double dt);
+  void accept();
+  /// Blocks of all structures for contacts_ (into lambda_ and corrections_),
+  /// structures re-solved under the new loads; returns the largest
+  /// boundary-node move of the re-solves (m).
+  double solve_blocks(double t, double dt);
   /// Adds newly found invaders to contacts_ and refreshes the others; true if any was new.
   bool merge_contacts(const std::vector<Contact>& found, const std::vector<Vec2>& x);
 
@@ -178,9 +166,11 @@ class CoupledModel final : public Model {
   std::vector<NodalLoad> with_pressure(std::size_t k, const std::vector<NodalLoad>& contact) const;
   std::vector<Contact> contacts_;
   std::vector<double> lambda_;
+  std::vector<Vec2> corrections_;  // each contact's particle correction dx (m)
+  std::vector<Contact> found_;     // detection of a later contact pass
   CouplingStepReport report_;
   EnergyBudget energy_;
-  Timing timing_;
+  StepTiming timing_;
 };
 
 /// Smallest distance (m) between a boundary node and a non-incident edge facing

@@ -2,18 +2,13 @@
 // depends on these interfaces only; solid_dealii and fluid_sph each implement
 // their side in an adapter file, and tests/ implement them with fakes.
 //
-// Call order of one coupled step [t, t + dt] (CoupledModel::step):
-//   1. fluid.begin_step(t, dt)          first half kick and drift: trial positions
-//   2. structure.solve_step(t, dt, f)   plate step under the contact forces f
-//                                       (Newton to convergence; may be called again
-//                                       for the same step, restarting from t)
-//   3. detection                        swept particle vs. boundary edge tests
-//   4. invader block (paper Eq. 14)     Schur complement through structure.compliance()
-//   5. structure.solve_step(t, dt, f)   again, with the contact forces of the block
-//   6. fluid.correct(...), add_force    corrections of the invaders
-//   7. fluid.set_barriers(...), fluid.end_step(t, dt)    final kick; wall loads at t + dt
-//   8. structure.solve_step(t, dt, f + load_weights-sampled wall load), optional
-//      load passes (set_barriers, fluid.redo_final_pass, solve), structure.accept_step()
+// Call order: CoupledModel::step (coupled_model.cc) lists the phases of one
+// coupled step [t, t + dt]. What each side sees of it:
+//   ParticleSystem: begin_step, then correct / add_force for invaders, then
+//     set_barriers and end_step, then (load passes) set_barriers and
+//     redo_final_pass; set_barriers again at the step's end.
+//   Structure: solve_step one or more times (each restarts from the accepted
+//     state; compliance between them refers to the last), then accept_step.
 //
 // Why a Schur complement and not the solid's matrix assembled into the block:
 // the invader block is tiny (tens of rows) and changes every step, while the
