@@ -8,11 +8,9 @@ add_library(seiche_fluid STATIC
   src/params.cc)
 target_include_directories(seiche_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seiche_fluid PUBLIC seiche_core OpenMP::OpenMP_CXX)
-if(TARGET seiche_coupler)
-  target_link_libraries(seiche_fluid PUBLIC seiche_coupler)
-else()
-  # coupler/ is configured after fluid_sph/; its interface header has no library code.
-  target_include_directories(seiche_fluid PUBLIC ${PROJECT_SOURCE_DIR}/coupler/include)
-endif()
+# The fluid implements coupling::ParticleSystem (coupler/interfaces.h, header
+# only); coupler/ is configured after fluid_sph/, so the header's folder is
+# named here rather than the coupler's target.
+target_include_directories(seiche_fluid PUBLIC ${PROJECT_SOURCE_DIR}/coupler/include)
 # -fno-math-errno lets sqrt inline (no errno branch); results are unchanged.
 target_compile_options(seiche_fluid PRIVATE -fno-math-errno $<$<CONFIG:Release>:-O3>)

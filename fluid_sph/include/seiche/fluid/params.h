@@ -111,12 +111,12 @@ struct FluidParams {
   /// the run instead of during it.
   double settle_time = 0.0;
   /// How the particles see a structure's boundary (plates, rigid walls) in
-  /// their kernel sums. `mirror` (default): free-slip image particles across
+  /// their kernel sums. `ghost` (default): fixed ghost particles in layers
+  /// behind each face, moving with the structure, pressure extrapolated from
+  /// the water that sees them (Adami et al. 2012), which also fill convex
+  /// corners (docs/coupler.md); `mirror`: free-slip image particles across
   /// the nearest boundary edge, moving with the edge, pressure continued with
   /// the body force, and their force on the structure handed to the coupler;
-  /// `ghost`: fixed ghost particles in layers behind each face, moving with
-  /// the structure, pressure extrapolated from the water that sees them
-  /// (Adami et al. 2012), which also fill convex corners (docs/coupler.md);
   /// `none`: the structure is only a barrier no pair crosses and acts on the
   /// water through contact alone (the seed paper's coupling; its truncated
   /// kernels push the particles onto the faces, docs/coupler.md).
