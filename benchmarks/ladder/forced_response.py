@@ -4,6 +4,7 @@ against linear theory's frequency response.
 
     /usr/bin/python3 benchmarks/ladder/forced_response.py MODES.h5 RUN.h5 [RUN2.h5 ...]
         [--t0 2.0] [--t1 END] [--free 0.954,1.969] [--series tip_displacement_x] [--plot OUT.png]
+        [--seiche BIN [--early 0.75] [--sweep-plot OUT.png]]
 
 MODES.h5 is from `seiche modes SCENE --response F0:F1:N --output DIR` on a
 grid that holds each run's frequency; each RUN.h5 is from `seiche run` of the
@@ -26,6 +27,9 @@ cycle or two, before the water's damping has had time to tell). That is the like
 reference when the window is short against the build-up of a lightly
 damped mode (at resonance with 1.6 % of critical, about 1 / (2 pi zeta) =
 10 cycles), where the steady amplitude is not reached within the run.
+With --sweep-plot, the fitted amplitude and phase of every run are drawn
+against its frequency beside linear theory's from rest (a resonance curve
+from a set of runs at several frequencies).
 """
 import argparse
 import os
@@ -56,6 +60,28 @@ def save_panels(path, panels):
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=8, loc="upper right")
     axes[-1, 0].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
+
+
+def save_sweep(path, rows):
+    """rows: [(f, |X|/A SPH, phase SPH, |X|/A from rest, phase from rest)]."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    r = np.array(sorted(rows))
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6.5, 5.2), sharex=True)
+    a1.plot(r[:, 0], r[:, 3], "k-o", ms=4, label="linear theory from rest, same fit")
+    a1.plot(r[:, 0], r[:, 1], "-s", ms=4, label="SPH-FEM")
+    a1.set_ylabel("tip / A (m per m/s^2)")
+    a1.legend(fontsize=8)
+    a1.grid(alpha=0.3)
+    a2.plot(r[:, 0], r[:, 4], "k-o", ms=4)
+    a2.plot(r[:, 0], r[:, 2], "-s", ms=4)
+    a2.set_ylabel("phase (deg)")
+    a2.set_xlabel("table frequency (Hz)")
+    a2.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
@@ -115,6 +141,7 @@ def main():
     ap.add_argument("--series", default="tip_displacement_x")
     ap.add_argument("--plot", default=None)
     ap.add_argument("--seiche", default=None, help="seiche binary: also compare with linear theory from rest")
+    ap.add_argument("--sweep-plot", default=None, help="with --seiche: amplitude and phase against frequency, PNG")
     ap.add_argument("--early", type=float, default=0.75,
                     help="with --seiche: the RMS difference on [0, EARLY] s too, before the water's damping tells")
     a = ap.parse_args()
@@ -129,6 +156,7 @@ def main():
           f"{'error':>7s}  {'phase lin':>9s} {'phase SPH':>9s} {'diff':>6s}  {'resid/|X|':>9s}"
           + (f"  {'|X|/A rest':>10s} {'error':>7s} {'diff':>6s} {'rms/max':>7s} {'early':>7s}" if a.seiche else ""))
     panels = []
+    sweep = []
     for path in a.runs:
         with h5py.File(path, "r") as f:
             A, freq = run_excitation(f)
@@ -162,6 +190,7 @@ def main():
             early = np.sqrt(np.mean((x[e] - xr_e) ** 2)) / np.abs(xr_e).max()
             line += f"  {Xr / abs(A):10.5f} {100 * (X / Xr - 1):+6.1f}% {dphr:+6.1f} {rms:7.3f} {early:7.3f}"
             rest = (tr, xr * 1e3)
+            sweep.append((freq, X / abs(A), ph, Xr / abs(A), phr))
         print(line)
         w = 2 * np.pi * freq
         title = (f"{label}: {freq:g} Hz, A = {A:g} m/s^2; amplitude {100 * (X / abs(A) / amp_l[k] - 1):+.0f} %, "
@@ -169,6 +198,10 @@ def main():
         panels.append((title, t, x * 1e3, 1e3 * A * amp_l[k] * np.sin(w * t + np.radians(ph_l[k])), rest))
     if a.plot:
         save_panels(a.plot, panels)
+    if a.sweep_plot:
+        if not sweep:
+            raise SystemExit("forced_response.py: --sweep-plot needs --seiche")
+        save_sweep(a.sweep_plot, sweep)
 
 if __name__ == "__main__":
     main()
