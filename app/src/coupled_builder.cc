@@ -1,7 +1,7 @@
 #include "coupled_builder.h"
 
 #include "seiche/coupler/coupled_model.h"
-#include "seiche/coupler/geometry.h"
+#include "seiche/core/geometry.h"
 #include "seiche/fluid/fluid_model.h"
 #include "seiche/solid/solid.h"
 
@@ -36,7 +36,7 @@ std::shared_ptr<Model> build_coupled(const ConfigNode* solid, const ConfigNode* 
   for (std::size_t k = 0; k < params.rigid_walls.size(); ++k) {
     const auto& wall = params.rigid_walls[k];
     for (std::size_t q = 0; q < polygons.size(); ++q) {
-      if (!coupling::polygons_overlap(wall.vertices, polygons[q])) continue;
+      if (!polygons_overlap(wall.vertices, polygons[q])) continue;
       const std::string other = q < n_plates ? "plate " + std::to_string(q) + " (solid.plates[" + std::to_string(q) + "])"
                                              : "rigid wall '" + params.rigid_walls[q - n_plates].name + "'";
       coupling->child("rigid_walls").elements()[k].fail("rigid wall '" + wall.name + "' overlaps " + other);

@@ -11,8 +11,6 @@ namespace seiche::coupling {
 
 namespace {
 
-double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
-
 // Real roots of A s^2 + B s + C = 0, ascending. The quadratic term is dropped
 // when it is negligible against the others (an edge that does not rotate or
 // stretch over the step makes the condition linear).
@@ -137,60 +135,6 @@ std::optional<SweptCrossing> swept_point_edge(const Vec2& p0, const Vec2& p1, co
     if (auto c = crossing_at(s)) return c;
   }
   return std::nullopt;
-}
-
-double polygon_signed_area(const std::vector<Vec2>& v) {
-  double area2 = 0.0;
-  for (std::size_t i = 0; i < v.size(); ++i) area2 += cross(v[i], v[(i + 1) % v.size()]);
-  return 0.5 * area2;
-}
-
-bool point_in_boundary(const Vec2& p, const std::vector<Vec2>& points,
-                       const std::vector<std::pair<int, int>>& edges) {
-  // Winding number (Sunday's crossing rule with orientation), so several
-  // loops and non-convex outlines work.
-  int winding = 0;
-  for (const auto& [ia, ib] : edges) {
-    const Vec2& a = points[ia];
-    const Vec2& b = points[ib];
-    const double side = cross(b - a, p - a);
-    if (a.y() <= p.y()) {
-      if (b.y() > p.y() && side > 0.0) ++winding;
-    } else {
-      if (b.y() <= p.y() && side < 0.0) --winding;
-    }
-  }
-  return winding != 0;
-}
-
-bool segments_intersect(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1) {
-  const double d1 = cross(q1 - q0, p0 - q0), d2 = cross(q1 - q0, p1 - q0);
-  const double d3 = cross(p1 - p0, q0 - p0), d4 = cross(p1 - p0, q1 - p0);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-    return true;
-  auto on_segment = [](const Vec2& a, const Vec2& b, const Vec2& c) {
-    return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
-           std::min(a.y(), b.y()) <= c.y() && c.y() <= std::max(a.y(), b.y());
-  };
-  if (d1 == 0 && on_segment(q0, q1, p0)) return true;
-  if (d2 == 0 && on_segment(q0, q1, p1)) return true;
-  if (d3 == 0 && on_segment(p0, p1, q0)) return true;
-  if (d4 == 0 && on_segment(p0, p1, q1)) return true;
-  return false;
-}
-
-bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  const std::size_t na = a.size(), nb = b.size();
-  if (na < 3 || nb < 3) return false;
-  for (std::size_t i = 0; i < na; ++i)
-    for (std::size_t j = 0; j < nb; ++j)
-      if (segments_intersect(a[i], a[(i + 1) % na], b[j], b[(j + 1) % nb])) return true;
-  const auto loop = [](std::size_t n) {
-    std::vector<std::pair<int, int>> e;
-    for (std::size_t i = 0; i < n; ++i) e.emplace_back(static_cast<int>(i), static_cast<int>((i + 1) % n));
-    return e;
-  };
-  return point_in_boundary(a[0], b, loop(nb)) || point_in_boundary(b[0], a, loop(na));
 }
 
 }  // namespace seiche::coupling

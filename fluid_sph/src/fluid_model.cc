@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "seiche/core/errors.h"
+#include "seiche/core/geometry.h"
 
 namespace seiche::fluid {
 
@@ -20,47 +21,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// Closed segments [p, q] and [a, b] intersect (touching counts: a pair that
-// grazes a barrier end is treated as blocked, the safe side for leakage).
-bool segments_cross(double px, double py, double qx, double qy, const Vec2& a, const Vec2& b) {
-  const double ex = b.x() - a.x(), ey = b.y() - a.y();
-  const double d1 = ex * (py - a.y()) - ey * (px - a.x());
-  const double d2 = ex * (qy - a.y()) - ey * (qx - a.x());
-  if ((d1 > 0.0 && d2 > 0.0) || (d1 < 0.0 && d2 < 0.0)) return false;
-  const double fx = qx - px, fy = qy - py;
-  const double d3 = fx * (a.y() - py) - fy * (a.x() - px);
-  const double d4 = fx * (b.y() - py) - fy * (b.x() - px);
-  if ((d3 > 0.0 && d4 > 0.0) || (d3 < 0.0 && d4 < 0.0)) return false;
-  if (d1 == 0.0 && d2 == 0.0) {  // collinear: overlap of the projections
-    const double t0 = (px - a.x()) * ex + (py - a.y()) * ey;
-    const double t1 = (qx - a.x()) * ex + (qy - a.y()) * ey;
-    const double len2 = ex * ex + ey * ey;
-    return std::max(t0, t1) >= 0.0 && std::min(t0, t1) <= len2;
-  }
-  return true;
-}
-
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 e = b - a;
-  const double len2 = e.squaredNorm();
-  double s = len2 > 0.0 ? (p - a).dot(e) / len2 : 0.0;
-  s = std::clamp(s, 0.0, 1.0);
-  return (p - (a + s * e)).norm();
-}
-
-bool inside_polygon(const Vec2& p, const std::vector<Vec2>& poly) {
-  bool inside = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const Vec2& a = poly[i];
-    const Vec2& b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y())) {
-      const double xc = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-      if (p.x() < xc) inside = !inside;
-    }
-  }
-  return inside;
 }
 
 std::string format_point(const Vec2& p) {
@@ -116,14 +76,8 @@ bool as_axis_aligned_box(const std::vector<Vec2>& poly, double tol, Vec2& lo, Ve
                          std::abs(q.y() - lo.y()) < tol || std::abs(q.y() - hi.y()) < tol;
     if (!on_side) return false;
   }
-  double area = 0.0;  // shoelace; a box has the area of its bounding box
-  for (std::size_t e = 0; e < poly.size(); ++e) {
-    const Vec2& a = poly[e];
-    const Vec2& b = poly[(e + 1) % poly.size()];
-    area += a.x() * b.y() - b.x() * a.y();
-  }
-  const Vec2 size = hi - lo;
-  return std::abs(0.5 * std::abs(area) - size.x() * size.y()) < tol * 2.0 * (size.x() + size.y());
+  const Vec2 size = hi - lo;  // a box has the area of its bounding box
+  return std::abs(std::abs(polygon_signed_area(poly)) - size.x() * size.y()) < tol * 2.0 * (size.x() + size.y());
 }
 
 // [lo, hi] cut at the interior points of `cuts` (sorted, duplicates within tol merged).
@@ -260,7 +214,7 @@ void FluidModel::add_site(const Vec2& p, double top, double sx, double sy,
   const double min_gap = 0.98 * 0.5 * std::min(sx, sy);
   for (const auto& poly : structures) {
     if (poly.size() < 3) continue;
-    bool excluded = inside_polygon(p, poly);
+    bool excluded = point_in_polygon(p, poly);
     for (std::size_t e = 0; e < poly.size() && !excluded; ++e)
       if (distance_to_segment(p, poly[e], poly[(e + 1) % poly.size()]) < min_gap) excluded = true;
     if (excluded) return;
@@ -507,7 +461,7 @@ bool FluidModel::pair_barred(double xi, double yi, double xj, double yj, int cel
     return ghost_mode_pair_barred(xi, yi, xj, yj, cell);
   for (int b = block_barrier_start_[cell]; b < block_barrier_start_[cell + 1]; ++b) {
     const auto& bar = barriers_[block_barrier_list_[b]];
-    if (segments_cross(xi, yi, xj, yj, bar.a, bar.b)) return true;
+    if (segments_intersect(xi, yi, xj, yj, bar.a, bar.b)) return true;  // touching counts: the safe side for leakage
   }
   return false;
 }

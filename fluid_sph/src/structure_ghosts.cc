@@ -28,31 +28,11 @@
 #include <limits>
 
 #include "seiche/core/errors.h"
+#include "seiche/core/geometry.h"
 #include "seiche/fluid/fluid_model.h"
 
 namespace seiche::fluid {
 
-namespace {
-
-// Where the segment p -> q meets the segment [a, b] (ends included), as the
-// parameter along p -> q in [t_min, 1]; -1 if they do not meet or are parallel.
-double crossing(double px, double py, double qx, double qy, const Vec2& a, const Vec2& b, double t_min = 0.0) {
-  // Orientation tests first (products only: most pairs cross nothing).
-  const double ex = b.x() - a.x(), ey = b.y() - a.y();
-  const double d1 = ex * (py - a.y()) - ey * (px - a.x());  // side of p (times |ab|)
-  const double d2 = ex * (qy - a.y()) - ey * (qx - a.x());  // side of q
-  const double d0 = t_min == 0.0 ? d1 : d1 + t_min * (d2 - d1);  // side of p + t_min (q - p)
-  if ((d0 > 0.0 && d2 > 0.0) || (d0 < 0.0 && d2 < 0.0)) return -1.0;
-  const double fx = qx - px, fy = qy - py;
-  const double d3 = fx * (a.y() - py) - fy * (a.x() - px);
-  const double d4 = fx * (b.y() - py) - fy * (b.x() - px);
-  if ((d3 > 0.0 && d4 > 0.0) || (d3 < 0.0 && d4 < 0.0)) return -1.0;
-  const double den = d1 - d2;
-  if (den == 0.0) return -1.0;  // parallel or collinear
-  return std::max(d1 / den, 0.0);
-}
-
-}  // namespace
 
 void FluidModel::build_faces() {
   const std::size_t nw = walls_.size();
@@ -165,7 +145,7 @@ bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double 
   const double t_end = len > 0.0 ? kOnFace * params_.dx / len : 0.0;
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
     const int b = block_barrier_list_[q];
-    const double t = crossing(xi, yi, xj, yj, barriers_[b].a, barriers_[b].b);
+    const double t = segment_crossing(xi, yi, xj, yj, barriers_[b].a, barriers_[b].b);
     if (t < 0.0 || t < t_end || t > 1.0 - t_end) continue;  // not crossed, or an end on the face
     const int f = barrier_face_[b];
     if (std::find(faces, faces + n, f) != faces + n) continue;
@@ -187,7 +167,7 @@ bool FluidModel::ghost_visible(double xi, double yi, double xg, double yg, int f
   double t_first = 2.0, t_face = 2.0;
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
     const int b = block_barrier_list_[q];
-    const double t = crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b, t_min);
+    const double t = segment_crossing(xi, yi, xg, yg, barriers_[b].a, barriers_[b].b, t_min);
     if (t < 0.0) continue;
     t_first = std::min(t_first, t);
     if (barrier_face_[b] == face) t_face = std::min(t_face, t);

@@ -551,13 +551,9 @@ void PlateSystem::step(double t, double dt) {
   accept_step();
 }
 
-namespace {
-std::string suffix_of(int index, const std::string& name) { return index == 0 ? "" : "_" + name; }
-}  // namespace
-
 void PlateSystem::record(TimeSeriesSink& out) const {
   const Impl& m = *impl_;
-  const std::string s = suffix_of(m.index, m.plate.name);
+  const std::string s = series_suffix(static_cast<std::size_t>(m.index), m.plate.name);
   const Vec2 tip = tip_displacement();
   out.put("tip_displacement_x" + s, "m", tip.x());
   out.put("tip_displacement_y" + s, "m", tip.y());
@@ -652,7 +648,7 @@ void PlateSystem::describe(std::ostream& os) const {
 void PlateSystem::finish(MetaSink& meta, const std::vector<double>& time,
                          const std::vector<std::pair<std::string, std::vector<double>>>& series) const {
   const Impl& m = *impl_;
-  const std::string s = suffix_of(m.index, m.plate.name);
+  const std::string s = series_suffix(static_cast<std::size_t>(m.index), m.plate.name);
   for (const auto& [name, values] : series) {
     if (name != "tip_displacement_x" + s) continue;
     // A tip on a side edge (a beam clamped at its end) moves along y: its x

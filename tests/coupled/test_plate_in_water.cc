@@ -75,7 +75,7 @@ void run_scene(CoupledRun& r, const std::string& file, std::vector<std::string> 
   }
 }
 
-// Particles inside the plate's current outline (coupling::point_in_boundary).
+// Particles inside the plate's current outline (seiche::point_in_boundary).
 int particles_inside(const CoupledRun& r) {
   std::vector<Vec2> nodes;
   for (std::size_t k = 0; k < r.plate->n_boundary_nodes(); ++k) nodes.push_back(r.plate->position(static_cast<int>(k)));
@@ -93,7 +93,7 @@ int particles_inside(const CoupledRun& r) {
   };
   int n = 0;
   for (const Vec2& x : r.coupled->particles().positions())
-    n += coupling::point_in_boundary(x, nodes, edges) && depth(x) > kInsideTolerance;
+    n += point_in_boundary(x, nodes, edges) && depth(x) > kInsideTolerance;
   return n;
 }
 

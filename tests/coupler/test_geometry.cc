@@ -121,22 +121,3 @@ TEST(SweptPointEdge, RestingParticleWithinToleranceIsFoundAgain) {
   // Deeper than the tolerance at the start: started inside, not a crossing.
   EXPECT_FALSE(swept_point_edge(Vec2(0.005, 1e-6), Vec2(0.005, 2e-6), A, A, B, B, 1e-12));
 }
-
-TEST(Polygon, AreaAndPointInBoundary) {
-  const std::vector<Vec2> sq{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-  EXPECT_NEAR(polygon_signed_area(sq), 1.0, 1e-15);
-  std::vector<Vec2> cw(sq.rbegin(), sq.rend());
-  EXPECT_NEAR(polygon_signed_area(cw), -1.0, 1e-15);
-  const std::vector<std::pair<int, int>> edges{{0, 1}, {1, 2}, {2, 3}, {3, 0}};
-  EXPECT_TRUE(point_in_boundary(Vec2(0.5, 0.5), sq, edges));
-  EXPECT_FALSE(point_in_boundary(Vec2(1.5, 0.5), sq, edges));
-  EXPECT_FALSE(point_in_boundary(Vec2(0.5, -0.1), sq, edges));
-  // Non-convex L shape.
-  const std::vector<Vec2> L{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
-  std::vector<std::pair<int, int>> le;
-  for (int k = 0; k < 6; ++k) le.emplace_back(k, (k + 1) % 6);
-  EXPECT_TRUE(point_in_boundary(Vec2(0.5, 1.5), L, le));
-  EXPECT_FALSE(point_in_boundary(Vec2(1.5, 1.5), L, le));
-  EXPECT_TRUE(segments_intersect(Vec2(0, 0), Vec2(1, 1), Vec2(0, 1), Vec2(1, 0)));
-  EXPECT_FALSE(segments_intersect(Vec2(0, 0), Vec2(1, 0), Vec2(0, 1), Vec2(1, 1)));
-}

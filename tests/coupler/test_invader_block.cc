@@ -17,8 +17,6 @@ using seiche::coupling::testing::SpringStructure;
 
 namespace {
 
-double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 // A contact of particle i at trial position p against edge (na, nb) of s.
 Contact make(std::size_t i, const Vec2& p, const Structure& s, int edge) {
   const auto& e = s.boundary_edges()[edge];

@@ -12,6 +12,14 @@
 
 namespace seiche {
 
+/// The suffix of a structure's time-series names: none for the first
+/// structure (`tip_displacement_x`), `_<name>` for the others
+/// (`tip_displacement_x_gate`). Plates and the coupler's per-structure
+/// series use the same rule.
+inline std::string series_suffix(std::size_t index, const std::string& name) {
+  return index == 0 ? std::string() : "_" + name;
+}
+
 /// Receives one row of the time series. The same names, in the same order,
 /// must be put on every row; units are taken from the first row.
 class TimeSeriesSink {

@@ -3,6 +3,8 @@
 // Small free functions in the style of the IPC Toolkit: each one that finds a
 // nearest point also says which feature of the edge it is (endpoint a,
 // endpoint b or the interior). All positions are in metres, in the tank frame.
+// The general polygon and segment tests (area, point in polygon, segment
+// intersection) are core/geometry.h's.
 //
 // Sign conventions (shared with interfaces.h): an edge (a, b) of a closed
 // counter-clockwise boundary has the outward normal n = (dy, -dx) / |b - a|.
@@ -14,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "seiche/core/geometry.h"  // segments, polygons: one rule each, shared with the fluid
 #include "seiche/core/types.h"
 
 namespace seiche::coupling {
@@ -75,24 +78,5 @@ struct SweptCrossing {
 std::optional<SweptCrossing> swept_point_edge(const Vec2& p0, const Vec2& p1, const Vec2& a0,
                                               const Vec2& a1, const Vec2& b0, const Vec2& b1,
                                               double tol);
-
-/// Signed area of a closed polygon (m^2), > 0 for counter-clockwise vertices.
-double polygon_signed_area(const std::vector<Vec2>& vertices);
-
-/// Point-in-polygon by the winding number of a closed boundary given as edges
-/// between points (node indices into `points`). Works for any closed set of
-/// edges oriented counter-clockwise (several loops allowed). Points on the
-/// boundary may come out either way.
-bool point_in_boundary(const Vec2& p, const std::vector<Vec2>& points,
-                       const std::vector<std::pair<int, int>>& edges);
-
-/// True if the open segments [p0, p1] and [q0, q1] intersect (touching at an
-/// endpoint counts as intersecting).
-bool segments_intersect(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1);
-
-/// True if two closed polygons (vertex lists) share interior: an edge of one
-/// crosses an edge of the other, or one lies inside the other. Outlines that
-/// only touch along an edge or at a corner count as overlapping too.
-bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
 
 }  // namespace seiche::coupling

@@ -1,0 +1,84 @@
+// Plane geometry shared by every part: segment intersection, point in
+// polygon, polygon area, distance to a segment. One rule for each, tested
+// once (tests/core/test_geometry.cc); the contact's point-edge geometry
+// builds on these in coupler/geometry.h.
+#pragma once
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+#include "seiche/core/types.h"
+
+namespace seiche {
+
+/// z component of u x v.
+inline double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+
+/// Closed segments [p, q] and [a, b] intersect: crossing, touching at an end
+/// or overlapping along a common line all count. Scalar form for the SPH
+/// pair loops (products only when the segments are apart).
+inline bool segments_intersect(double px, double py, double qx, double qy, const Vec2& a, const Vec2& b) {
+  const double ex = b.x() - a.x(), ey = b.y() - a.y();
+  const double d1 = ex * (py - a.y()) - ey * (px - a.x());
+  const double d2 = ex * (qy - a.y()) - ey * (qx - a.x());
+  if ((d1 > 0.0 && d2 > 0.0) || (d1 < 0.0 && d2 < 0.0)) return false;
+  const double fx = qx - px, fy = qy - py;
+  const double d3 = fx * (a.y() - py) - fy * (a.x() - px);
+  const double d4 = fx * (b.y() - py) - fy * (b.x() - px);
+  if ((d3 > 0.0 && d4 > 0.0) || (d3 < 0.0 && d4 < 0.0)) return false;
+  if (d1 == 0.0 && d2 == 0.0) {  // collinear: overlap of the projections
+    const double t0 = (px - a.x()) * ex + (py - a.y()) * ey;
+    const double t1 = (qx - a.x()) * ex + (qy - a.y()) * ey;
+    const double len2 = ex * ex + ey * ey;
+    return std::max(t0, t1) >= 0.0 && std::min(t0, t1) <= len2;
+  }
+  return true;
+}
+
+inline bool segments_intersect(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b) {
+  return segments_intersect(p.x(), p.y(), q.x(), q.y(), a, b);
+}
+
+/// Where the part of p -> q from p + t_min (q - p) to q meets the closed
+/// segment [a, b]: the parameter t along p -> q (0 at p, never below 0);
+/// -1 if they do not meet or are parallel. The ghost boundary's
+/// line-of-sight test (t_min < 0 lets a point just on the wall see through it).
+inline double segment_crossing(double px, double py, double qx, double qy, const Vec2& a, const Vec2& b,
+                               double t_min = 0.0) {
+  // Orientation tests first (products only: most pairs cross nothing).
+  const double ex = b.x() - a.x(), ey = b.y() - a.y();
+  const double d1 = ex * (py - a.y()) - ey * (px - a.x());  // side of p (times |ab|)
+  const double d2 = ex * (qy - a.y()) - ey * (qx - a.x());  // side of q
+  const double d0 = t_min == 0.0 ? d1 : d1 + t_min * (d2 - d1);  // side of p + t_min (q - p)
+  if ((d0 > 0.0 && d2 > 0.0) || (d0 < 0.0 && d2 < 0.0)) return -1.0;
+  const double fx = qx - px, fy = qy - py;
+  const double d3 = fx * (a.y() - py) - fy * (a.x() - px);
+  const double d4 = fx * (b.y() - py) - fy * (b.x() - px);
+  if ((d3 > 0.0 && d4 > 0.0) || (d3 < 0.0 && d4 < 0.0)) return -1.0;
+  const double den = d1 - d2;
+  if (den == 0.0) return -1.0;  // parallel or collinear
+  return std::max(d1 / den, 0.0);
+}
+
+/// Distance from p to the closed segment [a, b] (m).
+double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
+
+/// Signed area of a closed polygon (m^2), > 0 for counter-clockwise vertices.
+double polygon_signed_area(const std::vector<Vec2>& vertices);
+
+/// Point in a closed boundary given as edges between points (indices into
+/// `points`), by the winding number, so several loops and non-convex
+/// outlines work. Points on the boundary may come out either way.
+bool point_in_boundary(const Vec2& p, const std::vector<Vec2>& points,
+                       const std::vector<std::pair<int, int>>& edges);
+
+/// The same for one closed polygon (vertex list, either orientation).
+bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& polygon);
+
+/// True if two closed polygons share interior: an edge of one meets an edge
+/// of the other, or one lies inside the other. Outlines that only touch
+/// along an edge or at a corner count as overlapping too.
+bool polygons_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+
+}  // namespace seiche
