@@ -71,6 +71,10 @@ def save_sweep(path, rows):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     r = np.array(sorted(rows))
+    if len(np.unique(r[:, 0])) < len(r):
+        print("forced_response.py: --sweep-plot: several runs at one frequency are joined in the order given")
+    r[:, 2] = np.degrees(np.unwrap(np.radians(r[:, 2])))  # no 360 deg jumps between neighbours
+    r[:, 4] = np.degrees(np.unwrap(np.radians(r[:, 4])))
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(6.5, 5.2), sharex=True)
     a1.plot(r[:, 0], r[:, 3], "k-o", ms=4, label="linear theory from rest, same fit")
     a1.plot(r[:, 0], r[:, 1], "-s", ms=4, label="SPH-FEM")
@@ -145,6 +149,8 @@ def main():
     ap.add_argument("--early", type=float, default=0.75,
                     help="with --seiche: the RMS difference on [0, EARLY] s too, before the water's damping tells")
     a = ap.parse_args()
+    if a.sweep_plot and not a.seiche:
+        raise SystemExit("forced_response.py: --sweep-plot needs --seiche")
     free = [float(s) for s in a.free.split(",") if s]
     with h5py.File(a.modes, "r") as f:
         fl = f["response/frequency"][()]
@@ -199,8 +205,6 @@ def main():
     if a.plot:
         save_panels(a.plot, panels)
     if a.sweep_plot:
-        if not sweep:
-            raise SystemExit("forced_response.py: --sweep-plot needs --seiche")
         save_sweep(a.sweep_plot, sweep)
 
 if __name__ == "__main__":

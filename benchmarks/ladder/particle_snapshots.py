@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""The water's particles at chosen times, coloured by density, with the
-median distance to each particle's nearest neighbour (how closely they
-pack against the spacing their volumes m / rho stand for).
+"""The water's particles at chosen times, coloured by density (one colour
+scale for all panels), with the median distance to each particle's nearest
+neighbour over the whole water (how closely they pack).
 
     /usr/bin/python3 benchmarks/ladder/particle_snapshots.py RUN.h5 --times 0,4 [--xlim 0.1,0.2] --plot OUT.png
 
@@ -34,6 +34,8 @@ def main():
         g = f["fields/particles"]
         keys = sorted(g.keys())
         times = np.array([g[k].attrs["time"] for k in keys])
+        lo = min(g[k]["density"][()].min() for k in keys)
+        hi = max(g[k]["density"][()].max() for k in keys)
         fig, axes = plt.subplots(len(wanted), 1, figsize=(7, 2.6 * len(wanted)), squeeze=False)
         for ax, tw in zip(axes[:, 0], wanted):
             k = keys[int(np.argmin(np.abs(times - tw)))]
@@ -43,7 +45,9 @@ def main():
             t = g[k].attrs["time"]
             print(f"t = {t:.3f} s: {len(p)} particles, top {1e3 * p[:, 1].max():.1f} mm, mean density "
                   f"{rho.mean():.1f} kg/m^3, nearest neighbour median {1e3 * np.median(d):.2f} mm, min {1e3 * d.min():.2f} mm")
-            s = ax.scatter(p[:, 0], p[:, 1], c=rho, s=3, cmap="viridis")
+            if abs(t - tw) > 0.5 * float(np.median(np.diff(times))) + 1e-12:
+                print(f"particle_snapshots.py: no snapshot at {tw} s; the nearest is at {t:.3f} s")
+            s = ax.scatter(p[:, 0], p[:, 1], c=rho, s=3, cmap="viridis", vmin=lo, vmax=hi)
             ax.set_aspect("equal")
             if a.xlim:
                 ax.set_xlim(*[float(v) for v in a.xlim.split(",")])

@@ -7,10 +7,13 @@ it moves at any other: a map from a run's particle snapshots.
 
 Each particle's velocity (followed by its `id` through the snapshots in
 [t0, t1]) is fitted by least squares with c + a sin(w t) + b cos(w t),
-w = 2 pi F, the structure's displacement being A sin(w t): b is the part in
-phase with the structure's velocity, a the part in quadrature, and the
-residual the motion at every other frequency (free sloshing, acoustic
-noise, the lattice's disorder). Prints the kinetic energy of each part
+w = 2 pi F, for a structure whose displacement is A sin(w t) with no phase
+(a rigid wall with `phase_deg: 0`; not a plate's tip, which lags its
+table): b is the part in phase with the structure's velocity, a the part
+in quadrature, and the residual the motion at every other frequency (free
+sloshing, acoustic noise, the lattice's disorder); the mean c is left out.
+The masses are rho dx^2 from the first snapshot, an approximation of the
+fitted lattice's. Prints the kinetic energy of each part
 (J/m, the particle's mass from its density and dx) and their rms speeds in
 regions around a plate at x = --plate-x; --plot draws the three speeds at
 the particles' first positions. Needs snapshots several times per period
@@ -38,12 +41,16 @@ def main():
         if len(keys) < 8:
             raise SystemExit(f"velocity_map.py: {len(keys)} particle snapshots in [{a.t0}, {a.t1}] s; need 8 or more")
         T = np.array([g[k].attrs["time"] for k in keys])
+        if np.median(np.diff(T)) > 0.25 / a.frequency:
+            raise SystemExit("velocity_map.py: snapshots are more than a quarter period apart")
         first = g[keys[0]]
         o = np.argsort(first["id"][()])
         x0 = first["points"][()][o][:, :2]
         rho = first["density"][()][o]
         U = np.empty((len(keys), len(o), 2))
         for q, k in enumerate(keys):
+            if len(g[k]["id"]) != len(o):
+                raise SystemExit(f"velocity_map.py: snapshot {k} holds {len(g[k]['id'])} particles, not {len(o)}")
             o = np.argsort(g[k]["id"][()])
             U[q] = g[k]["velocity"][()][o][:, :2]
         import yaml

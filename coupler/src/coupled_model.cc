@@ -228,28 +228,29 @@ bool CoupledModel::merge_contacts(const std::vector<Contact>& found, const std::
 // order: interfaces.h, coupled_model.h and docs/coupler.md refer to it.
 void CoupledModel::step(double t, double dt) {
   const StepTiming::Step timed(timing_);
-  predict(t, dt);               // 1-2. trial states: the water drifts; the structures under P(t) and f0
-  detect_invaders();            // 3.   swept particle-edge tests against the trial states
-  solve_invader_blocks(t, dt);  // 4-5. Eq. 14 per structure, structures re-solved, until no new invader
-  measure_residual_overlap();   //      what the structures' nonlinear solve left
+  predict(t, dt);               // trial states: the water drifts; the structures under P(t) and f0
+  detect_invaders();            // swept particle-edge tests against the trial states
+  solve_invader_blocks(t, dt);  // Eq. 14 per structure, structures re-solved, until no new invader
+  measure_residual_overlap();   // what the structures' nonlinear solve left
   if (params_.energy_budget)
     energy_.add_contact_step(*fluid_.particles, contacts_, lambda_, corrections_, structure_ptrs_, loads_,
                              body_force_.gravity,
                              0.5 * (body_force_.excitation->acceleration(t) +
                                     body_force_.excitation->acceleration(t + dt)),
                              dt);
-  correct_invaders(dt);         // 6.   invaders moved out; lambda n for the final kick
-  final_kick(t, dt);            // 7.   barriers at the trial states; the water's final kick and P(t + dt)
-  transfer_wall_load(t, dt);    // 8.   structures re-solved with P sampled by their load_weights
+  correct_invaders(dt);         // invaders moved out; lambda n for the final kick
+  final_kick(t, dt);            // barriers at the trial states; the water's final kick and P(t + dt)
+  transfer_wall_load(t, dt);    // structures re-solved with P sampled by their load_weights
   if (params_.energy_budget) energy_.add_wall_load(structure_ptrs_, pressure_loads_);
-  accept();                     // 9.   the report; structures accept; barriers at the accepted state
+  accept();                     // the report; barriers at the final trial states; structures accept
 }
 
 void CoupledModel::predict(double t, double dt) {
   StepTiming::time(timing_.fluid, [&] { fluid_.particles->begin_step(t, dt); });
   // The water's wall-image load of the last force pass (at t) is the
-  // predictor of the step; the structures' trial state, which the water's
-  // final force pass sees, is solved with it, and with last step's contact
+  // predictor of the step; the structures' trial state (re-solved by the
+  // invader blocks, then seen by the water's final force pass) is solved
+  // with it, and with last step's contact
   // loads, so the block only has to find the change. transfer_wall_load
   // re-solves them with the load at t + dt. (Extrapolating the predictor
   // from t - dt and t made the barrier the water sees jitter with the
@@ -374,7 +375,7 @@ void CoupledModel::record(TimeSeriesSink& out) const {
   out.put("active_set_iterations", "1", report_.active_set_iterations);
   if (params_.load_iterations > 0) out.put("load_passes", "1", report_.load_passes);
   for (std::size_t k = 0; k < structures_.size(); ++k) {
-    const std::string suffix = (k == 0) ? "" : "_" + structure_ptrs_[k]->name();
+    const std::string suffix = series_suffix(k, structure_ptrs_[k]->name());
     out.put("contact_force_x" + suffix, "N/m", report_.force[k].x());
     out.put("contact_force_y" + suffix, "N/m", report_.force[k].y());
     out.put("pressure_force_x" + suffix, "N/m", report_.pressure_force[k].x());

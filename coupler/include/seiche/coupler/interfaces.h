@@ -4,9 +4,10 @@
 //
 // Call order: CoupledModel::step (coupled_model.cc) lists the phases of one
 // coupled step [t, t + dt]. What each side sees of it:
-//   ParticleSystem: begin_step, then correct / add_force for invaders, then
-//     set_barriers and end_step, then (load passes) set_barriers and
-//     redo_final_pass; set_barriers again at the step's end.
+//   ParticleSystem: begin_step, barrier_loads (the load at t), correct /
+//     add_force for invaders, set_barriers and end_step, barrier_loads (the
+//     load at t + dt), then per load pass set_barriers, redo_final_pass and
+//     barrier_loads; set_barriers again at the step's end.
 //   Structure: solve_step one or more times (each restarts from the accepted
 //     state; compliance between them refers to the last), then accept_step.
 //
@@ -128,9 +129,12 @@ class ParticleSystem {
   virtual void set_barriers(const std::vector<Barrier>& barriers) = 0;
   /// The fluid's force on each barrier of the last set_barriers() call, from
   /// the last force pass (one entry per barrier, or empty when the particle
-  /// system does not treat barriers as walls). The coupler applies it to the
-  /// structures in the next step (explicit, like the weakly-compressible
-  /// pressure it comes from).
+  /// system does not treat barriers as walls). The coupler applies the load
+  /// of end_step to the structures in the same step (sampled with their
+  /// load_weights) and as the next step's predictor; the water does not
+  /// see the structures' answer to it within the step unless load passes
+  /// are asked for (explicit, like the weakly-compressible pressure it
+  /// comes from).
   virtual const std::vector<BarrierLoad>& barrier_loads() const {
     static const std::vector<BarrierLoad> none;
     return none;
