@@ -39,6 +39,12 @@ TEST(Geometry, ClosedSegmentsIntersectWhenTheyCrossTouchOrOverlap) {
   EXPECT_TRUE(segments_intersect(Vec2(0, 0), Vec2(2, 0), Vec2(1, 0), Vec2(3, 0)));   // collinear, overlapping
   EXPECT_FALSE(segments_intersect(Vec2(0, 0), Vec2(1, 0), Vec2(2, 0), Vec2(3, 0)));  // collinear, apart
   EXPECT_FALSE(segments_intersect(Vec2(0, 0), Vec2(1, 0), Vec2(2, -1), Vec2(2, 1)));  // on the line, beyond the end
+  // A segment that is a point: on the other segment or not, either way round.
+  EXPECT_FALSE(segments_intersect(Vec2(0, 0), Vec2(1, 0), Vec2(5, 0), Vec2(5, 0)));
+  EXPECT_TRUE(segments_intersect(Vec2(0, 0), Vec2(1, 0), Vec2(0.5, 0), Vec2(0.5, 0)));
+  EXPECT_FALSE(segments_intersect(Vec2(5, 0), Vec2(5, 0), Vec2(0, 0), Vec2(1, 0)));
+  EXPECT_FALSE(segments_intersect(Vec2(0, 0), Vec2(0, 0), Vec2(3, 7), Vec2(3, 7)));
+  EXPECT_TRUE(segments_intersect(Vec2(3, 7), Vec2(3, 7), Vec2(3, 7), Vec2(3, 7)));
   // The scalar form is the same test.
   EXPECT_TRUE(segments_intersect(0.0, 0.0, 1.0, 1.0, Vec2(0, 1), Vec2(1, 0)));
 }
@@ -51,6 +57,10 @@ TEST(Geometry, SegmentCrossingGivesTheParameterAlongTheFirstSegment) {
   EXPECT_EQ(seiche::segment_crossing(0.0, 1.0, 0.0, 2.0, a, b), -1.0);        // does not reach it
   EXPECT_EQ(seiche::segment_crossing(-1.0, 1.0, 1.0, 1.0, a, b), -1.0);       // parallel
   EXPECT_EQ(seiche::segment_crossing(2.0, -1.0, 2.0, 1.0, a, b), -1.0);       // beyond its end
+  EXPECT_EQ(seiche::segment_crossing(-2.0, 0.0, 2.0, 0.0, a, b), -1.0);       // collinear
+  // t_min < 0: a start just past the segment still sees it, at t = 0.
+  EXPECT_EQ(seiche::segment_crossing(0.0, 1e-9, 0.0, 1.0, a, b, -0.01), 0.0);
+  EXPECT_EQ(seiche::segment_crossing(0.0, 1e-9, 0.0, 1.0, a, b), -1.0);
 }
 
 TEST(Geometry, DistanceToSegmentAndPolygonOverlap) {

@@ -28,9 +28,14 @@ inline bool segments_intersect(double px, double py, double qx, double qy, const
   const double d4 = fx * (b.y() - py) - fy * (b.x() - px);
   if ((d3 > 0.0 && d4 > 0.0) || (d3 < 0.0 && d4 < 0.0)) return false;
   if (d1 == 0.0 && d2 == 0.0) {  // collinear: overlap of the projections
+    const double len2 = ex * ex + ey * ey;
+    if (len2 == 0.0) {  // [a, b] is a point, on the line of p -> q: is it on [p, q]?
+      const double f2 = fx * fx + fy * fy;
+      const double s = (a.x() - px) * fx + (a.y() - py) * fy;
+      return f2 == 0.0 ? (a.x() == px && a.y() == py) : (s >= 0.0 && s <= f2);
+    }
     const double t0 = (px - a.x()) * ex + (py - a.y()) * ey;
     const double t1 = (qx - a.x()) * ex + (qy - a.y()) * ey;
-    const double len2 = ex * ex + ey * ey;
     return std::max(t0, t1) >= 0.0 && std::min(t0, t1) <= len2;
   }
   return true;
