@@ -27,10 +27,12 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
-import h5py  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from seiche_results import Run, RunFileError, local_maxima, open_run, text  # noqa: E402
 
 # Figure name -> panels; each panel lists the series drawn on it and its y label.
 FIGURES = [
@@ -50,74 +52,6 @@ FIGURES = [
 ]
 WATER_LEVEL_PREFIX = "water_level_"
 N_AUTO_SNAPSHOTS = 5
-
-
-def text(value):
-    """HDF5 string attributes come back as bytes or str depending on how they were written."""
-    if isinstance(value, bytes):
-        return value.decode("utf-8", "replace")
-    if isinstance(value, np.ndarray) and value.shape == ():
-        return text(value[()])
-    return str(value)
-
-
-class Run:
-    """The time series, meta data and snapshot index of one run.h5."""
-
-    def __init__(self, path, label=None):
-        self.path = path
-        self.series = {}
-        self.units = {}
-        self.snapshots = {}  # kind -> list of (time, group path)
-        with h5py.File(path, "r") as f:
-            meta = f["/meta"].attrs if "/meta" in f else {}
-            self.status = text(meta["status"]) if "status" in meta else "unknown"
-            self.scene_name = self._scene_name(text(meta["scene"])) if "scene" in meta else None
-            self.results = {}  # /meta/<result> scalar datasets: name -> (value, units)
-            if "/meta" in f:
-                for name, ds in f["/meta"].items():
-                    if isinstance(ds, h5py.Dataset) and ds.shape == ():
-                        self.results[name] = (float(ds[()]), text(ds.attrs.get("units", "")))
-            if "/timeseries/time" not in f:
-                raise SystemExit(f"{path}: no /timeseries/time dataset (not a seiche run file?)")
-            ts = f["/timeseries"]
-            self.time = ts["time"][:]
-            for name, ds in ts.items():
-                if name == "time" or not isinstance(ds, h5py.Dataset) or ds.ndim != 1:
-                    continue
-                values = ds[:]
-                n = min(len(values), len(self.time))  # a killed run may leave one ragged row
-                self.series[name] = values[:n]
-                self.units[name] = text(ds.attrs["units"]) if "units" in ds.attrs else ""
-            if "/fields" in f:
-                for kind, group in f["/fields"].items():
-                    entries = []
-                    for key, snap in group.items():
-                        if isinstance(snap, h5py.Group) and "time" in snap.attrs:
-                            entries.append((float(snap.attrs["time"]), f"/fields/{kind}/{key}"))
-                    if entries:
-                        self.snapshots[kind] = sorted(entries)
-        self.label = label or self.scene_name or self._folder_label(path)
-
-    @staticmethod
-    def _scene_name(scene_yaml):
-        for line in scene_yaml.splitlines():
-            if line.startswith("name:"):
-                return line.split(":", 1)[1].strip().strip("'\"") or None
-        return None
-
-    @staticmethod
-    def _folder_label(path):
-        folder = os.path.basename(os.path.dirname(os.path.abspath(path)))
-        base = os.path.splitext(os.path.basename(path))[0]
-        return folder if base == "run" and folder else base
-
-    def get(self, name):
-        """(time, values) of a series, or None when the run did not write it."""
-        if name not in self.series:
-            return None
-        values = self.series[name]
-        return self.time[: len(values)], values
 
 
 def axis_label(what, units):
@@ -202,32 +136,6 @@ def plot_time_series(runs, out_dir, prefix, t_max):
     return written
 
 
-def local_maxima(t, y, n, min_fraction=0.1):
-    """Times of the first n local maxima of y whose prominence over the
-    surrounding minima is at least min_fraction of max(y) (ripple ignored)."""
-    if len(y) < 3 or np.max(y) <= 0.0:
-        return []
-    threshold = min_fraction * np.max(y)
-    times = []
-    i_min = 0
-    candidate = None
-    for i in range(1, len(y) - 1):
-        if candidate is None:
-            if y[i] - y[i_min] >= threshold and y[i] >= y[i - 1] and y[i] > y[i + 1]:
-                candidate = i
-            elif y[i] < y[i_min]:
-                i_min = i
-        else:
-            if y[i] > y[candidate]:
-                candidate = i
-            elif y[candidate] - y[i] >= threshold:  # came down far enough: a real peak
-                times.append(float(t[candidate]))
-                if len(times) == n:
-                    break
-                candidate, i_min = None, i
-    return times
-
-
 def snapshot_times(run, request):
     if request == "none" or not run.snapshots:
         return []
@@ -260,7 +168,7 @@ def plot_snapshots(run, times, out_dir, name):
     """One panel per time: particles coloured by pressure, meshes by von Mises stress."""
     if not times:
         return []
-    with h5py.File(run.path, "r") as f:
+    with open_run(run.path) as f:
         frames = []
         p_range, s_range = [np.inf, -np.inf], [np.inf, -np.inf]
         for t in times:
@@ -344,7 +252,7 @@ def summary_lines(run):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("runs", nargs="+", help="run.h5 files")
+    parser.add_argument("runs", nargs="+", help="run.h5 files or run folders")
     parser.add_argument("--output", "-o", help="folder for the PNGs (default: the first run's folder)")
     parser.add_argument("--labels", nargs="+", help="legend labels, one per run (default: scene name)")
     parser.add_argument("--snapshots", default="auto",
@@ -354,10 +262,11 @@ def main(argv=None):
 
     if args.labels and len(args.labels) != len(args.runs):
         parser.error(f"--labels: {len(args.labels)} labels for {len(args.runs)} runs")
-    for path in args.runs:
-        if not os.path.isfile(path):
-            parser.error(f"{path}: no such file")
-    runs = [Run(p, args.labels[i] if args.labels else None) for i, p in enumerate(args.runs)]
+    try:
+        runs = [Run(p, args.labels[i] if args.labels else None) for i, p in enumerate(args.runs)]
+    except RunFileError as e:
+        print(f"plot.py: error: {e}", file=sys.stderr)
+        return 2
     seen = {}
     for r in runs:  # distinct legend labels
         seen[r.label] = seen.get(r.label, 0) + 1

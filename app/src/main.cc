@@ -1,5 +1,7 @@
 // seiche command line. The one place that catches: exit 0 success, 2 bad
 // input (scene or command line), 1 run failure.
+#include <sys/wait.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -17,26 +19,44 @@
 
 namespace {
 
-const char* kUsage =
-    "seiche " SEICHE_VERSION " - SPH water coupled to a deal.II plate through contact mechanics\n"
-    "\n"
-    "usage:\n"
-    "  seiche run SCENE.yaml --output DIR [--set key.path=value ...] [--quiet] [--overwrite]\n"
-    "      run the scene; writes DIR/run.h5 and XDMF sidecars for field snapshots.\n"
-    "      A folder that holds a run is refused unless --overwrite; one that another\n"
-    "      run writes to is always refused. Ctrl-C (SIGINT) or SIGTERM ends the step,\n"
-    "      writes everything with status 'interrupted' and exits 130 or 143; a second\n"
-    "      signal ends it at once\n"
-    "  seiche check SCENE.yaml [--set key.path=value ...]\n"
-    "      validate the scene and print it as resolved, with derived numbers\n"
-    "  seiche modes SCENE.yaml [--count N] [--output DIR] [--response F0:F1:N]\n"
-    "               [--sloshing-damping Z] [--cell-size H] [--degree P] [--surface free|phi0]\n"
-    "               [--prestress buoyant|dry|none] [--release T_END:DT] [--forced T_END:DT] [--set ...]\n"
-    "      wet natural frequencies, mode shapes and frequency response from linear\n"
-    "      potential flow (docs/modes.md); with --output, DIR/modes.h5 and XDMF\n"
-    "  seiche plot RUN.h5 [RUN2.h5 ...] [--output DIR]\n"
-    "      PNG figures from run files (tools/plot.py, Debian's python3-matplotlib)\n"
-    "  seiche --help | --version\n"
+// One entry per command: `seiche CMD --help` prints its own, `seiche --help` all.
+struct Command {
+  const char* name;
+  const char* help;
+};
+const Command kCommands[] = {
+    {"run",
+     "  seiche run SCENE.yaml --output DIR [--set key.path=value ...] [--quiet] [--overwrite]\n"
+     "      run the scene; writes DIR/run.h5 and XDMF sidecars for field snapshots.\n"
+     "      A folder that holds a run is refused unless --overwrite; one that another\n"
+     "      run writes to is always refused. Ctrl-C (SIGINT) or SIGTERM ends the step,\n"
+     "      writes everything with status 'interrupted' and exits 130 or 143; a second\n"
+     "      signal ends it at once. run.h5 can be read while the run goes (up to its\n"
+     "      last flush, every output.flush_interval_s)\n"},
+    {"check",
+     "  seiche check SCENE.yaml [--set key.path=value ...]\n"
+     "      validate the scene and print it as resolved, with derived numbers\n"},
+    {"modes",
+     "  seiche modes SCENE.yaml [--count N] [--output DIR] [--response F0:F1:N]\n"
+     "               [--sloshing-damping Z] [--cell-size H] [--degree P] [--surface free|phi0]\n"
+     "               [--prestress buoyant|dry|none] [--release T_END:DT] [--forced T_END:DT] [--set ...]\n"
+     "      wet natural frequencies, mode shapes and frequency response from linear\n"
+     "      potential flow (docs/modes.md); with --output, DIR/modes.h5 and XDMF\n"},
+    {"plot",
+     "  seiche plot RUN [RUN2 ...] [--output DIR] [--labels A B ...] [--snapshots auto|none|T1,T2,...]\n"
+     "              [--t-max T]\n"
+     "      PNG figures and summary.txt from run files or run folders (tools/plot.py,\n"
+     "      Debian's python3-matplotlib)\n"},
+    {"export",
+     "  seiche export RUN [--csv] [--dt S] [--vtk] [--output DIR]\n"
+     "      --csv: every time series on a uniform grid of step S (default the scene's\n"
+     "      output.timeseries_interval), interpolated, header `name (units)`:\n"
+     "      DIR/timeseries.csv. --vtk: each snapshot as a .vtu and each kind's series as\n"
+     "      a .pvd for ParaView (tools/export.py, Debian's python3-meshio). DIR defaults\n"
+     "      to the run's folder\n"},
+};
+
+const char* kNotes =
     "\n"
     "--max-memory GB (run, check, modes) raises or lowers the memory a scene may ask\n"
     "for (default 80 % of this machine's); a scene whose estimate exceeds it is refused\n"
@@ -44,6 +64,19 @@ const char* kUsage =
     "--set overrides any scene value by its YAML path, e.g.\n"
     "  --set time.end=0.5 --set solid.plates[0].elements=[8,80]\n"
     "exit codes: 0 success, 2 bad input, 1 run failure, 130 / 143 interrupted\n";
+
+const Command* find_command(const std::string& name) {
+  for (const Command& c : kCommands)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
+std::string usage() {
+  std::string u = "seiche " SEICHE_VERSION " - SPH water coupled to a deal.II plate through contact mechanics\n\nusage:\n";
+  for (const Command& c : kCommands) u += c.help;
+  u += "  seiche --help | --version | COMMAND --help\n";
+  return u + kNotes;
+}
 
 struct Args {
   std::string command;
@@ -58,7 +91,7 @@ struct Args {
 Args parse_args(int argc, char** argv) {
   Args a;
   std::vector<std::string> v(argv + 1, argv + argc);
-  if (v.empty()) throw seiche::InputError("no command given\n\n" + std::string(kUsage));
+  if (v.empty()) throw seiche::InputError("no command given\n\n" + usage());
   a.command = v[0];
   for (std::size_t i = 1; i < v.size(); ++i) {
     const std::string& s = v[i];
@@ -80,20 +113,27 @@ Args parse_args(int argc, char** argv) {
       seiche::set_memory_limit_bytes(gb * 1e9);
     }
     else if (seiche::app::is_modes_option(s)) a.modes_options.emplace_back(s, value(s));
-    else if (!s.empty() && s[0] == '-') throw seiche::InputError("unknown option '" + s + "'\n\n" + kUsage);
+    else if (!s.empty() && s[0] == '-') throw seiche::InputError("unknown option '" + s + "'\n\n" + usage());
     else a.files.push_back(s);
   }
   return a;
 }
 
-int plot(const Args& a) {
-  if (a.files.empty()) throw seiche::InputError("plot: give one or more run.h5 files");
-  const std::string script = seiche::app::tool_script("plot.py");
-  std::string cmd = "/usr/bin/python3 '" + script + "'";
-  for (const auto& f : a.files) cmd += " '" + f + "'";
-  if (!a.output.empty()) cmd += " --output '" + a.output + "'";
-  const int rc = std::system(cmd.c_str());
-  return rc == 0 ? 0 : 1;
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// `seiche plot` and `seiche export` hand their arguments to the Python tool
+// as given; the tool validates them and the run files (exit 2 on bad input).
+int python_tool(const std::string& script, int argc, char** argv) {
+  std::string cmd = "/usr/bin/python3 " + shell_quoted(seiche::app::tool_script(script));
+  for (int i = 2; i < argc; ++i) cmd += " " + shell_quoted(argv[i]);
+  const int status = std::system(cmd.c_str());
+  if (status == -1 || !WIFEXITED(status)) return 1;
+  const int rc = WEXITSTATUS(status);
+  return rc == 0 || rc == 2 ? rc : 1;
 }
 
 // A failed run has written and closed everything it could (the run writer's
@@ -112,9 +152,17 @@ int main(int argc, char** argv) {
   try {
     if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" ||
                       std::string(argv[1]) == "help")) {
-      std::cout << kUsage;
+      std::cout << usage();
       return 0;
     }
+    if (argc >= 3 && find_command(argv[1]))
+      for (int i = 2; i < argc; ++i)
+        if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+          std::cout << "usage:\n" << find_command(argv[1])->help << kNotes;
+          return 0;
+        }
+    if (argc >= 2 && std::string(argv[1]) == "plot") return python_tool("plot.py", argc, argv);
+    if (argc >= 2 && std::string(argv[1]) == "export") return python_tool("export.py", argc, argv);
     if (argc >= 2 && std::string(argv[1]) == "--version") {
       std::cout << "seiche " << SEICHE_VERSION << " (git " << seiche::git_revision() << ", HDF5 "
                 << seiche::hdf5_version() << ", deal.II " << seiche::app::dealii_version() << ")\n";
@@ -124,7 +172,6 @@ int main(int argc, char** argv) {
     if (a.command != "run" && a.overwrite) throw seiche::InputError("--overwrite is an option of seiche run only");
     if (a.command == "check" && !a.output.empty())
       throw seiche::InputError("--output is an option of seiche run and seiche modes, not of check");
-    if (a.command == "plot") return plot(a);
     if (a.command != "modes" && !a.modes_options.empty())
       throw seiche::InputError(a.modes_options[0].first + " is an option of seiche modes only");
     if (a.command == "modes") {
@@ -137,7 +184,7 @@ int main(int argc, char** argv) {
       return seiche::app::run_modes(r);
     }
     if (a.command != "run" && a.command != "check")
-      throw seiche::InputError("unknown command '" + a.command + "'\n\n" + kUsage);
+      throw seiche::InputError("unknown command '" + a.command + "'\n\n" + usage());
     if (a.files.size() != 1) throw seiche::InputError(a.command + ": give exactly one scene file");
     if (a.command == "run" && a.output.empty()) throw seiche::InputError("run: --output DIR is required");
     seiche::app::Scene scene = seiche::app::load_scene(a.files[0], a.overrides);

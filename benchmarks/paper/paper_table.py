@@ -9,7 +9,7 @@ tools/plot.py, which makes the snapshots at those peaks), the period read from
 them (the peaks of |x| alternate in sign, so one period spans two peak
 intervals: T = 2 (t_5 - t_1) / 4, the paper's way: 0.16 .. 1.30 s gives 0.57 s),
 the extremes of the wall water levels and their first three crests. Only the series present are used.
-Reading a run that is still going needs HDF5_USE_FILE_LOCKING=FALSE.
+A run that is still going is read up to its last flush.
 """
 
 import argparse
@@ -17,12 +17,11 @@ import csv
 import os
 import sys
 
-import h5py
 import numpy as np
 import yaml
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from plot import local_maxima, text  # noqa: E402  (one peak rule for figures and tables)
+from seiche_results import local_maxima, open_run, text  # noqa: E402  (one peak rule for figures and tables)
 
 N_PEAKS = 5
 N_LEVEL_PEAKS = 3
@@ -44,7 +43,7 @@ def refine_peak(t, y, k):
 def analyse(path, until=None):
     h5 = path if path.endswith(".h5") else os.path.join(path, "run.h5")
     row = {"run": os.path.basename(os.path.dirname(os.path.abspath(h5)))}
-    with h5py.File(h5, "r") as f:
+    with open_run(h5) as f:
         meta = f["/meta"].attrs
         row["status"] = text(meta.get("status", "unknown")).split(":")[0]
         scene = yaml.safe_load(text(meta["scene"])) if "scene" in meta else {}

@@ -92,8 +92,9 @@ struct RunWriter::Impl {
     if (free_bytes >= need) return;
     std::ostringstream os;
     os << "the disk holding '" << dir << "' is full: " << static_cast<long>(free_bytes / 1024) << " KiB free, "
-       << what << " needs about " << static_cast<long>(need / 1024)
-       << " KiB; stopped before writing it, so run.h5 keeps every row flushed until now";
+       << what << " needs about " << static_cast<long>(need / 1024) << " KiB; "
+       << (file.get() >= 0 ? "stopped before writing it, so run.h5 keeps every row flushed until now"
+                           : "nothing was written");
     throw RunError(os.str());
   }
 
@@ -203,12 +204,17 @@ RunWriter::RunWriter(const std::string& dir, const std::string& resolved_scene, 
   if (ec) throw RunError("cannot create the output folder '" + dir + "': " + ec.message());
   impl_->dir = dir;
   impl_->flush_interval_s = flush_interval_s;
+  impl_->ensure_space(static_cast<double>(resolved_scene.size()) + 64.0 * 1024.0, "creating run.h5");
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   // The file format of HDF5 1.8 and later, so that /meta keeps its
   // attributes in dense storage: a resolved scene larger than the 64 KiB
   // that compact attribute storage allows (a long polygon wall) still fits.
   H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
+  // No HDF5 file lock, so that h5py, `seiche plot` and ParaView can read a
+  // running run up to its last flush. Two runs never share the file: the
+  // output folder's own lock (.seiche.lock) refuses the second.
+  check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
   impl_->file = H5Handle(H5Fcreate(file_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
   H5Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
   check(H5Pset_attr_phase_change(gcpl, 0, 0), "H5Pset_attr_phase_change");

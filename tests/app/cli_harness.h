@@ -1,6 +1,7 @@
 // Runs the seiche executable and captures exit code, stdout and stderr.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,12 +26,24 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-/// A fresh temporary folder for one test.
-inline std::filesystem::path scratch(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("seiche_app_" + name + "_" + std::to_string(getpid()));
-  std::filesystem::remove_all(p);
-  std::filesystem::create_directories(p);
-  return p;
+/// A fresh temporary folder for one test, removed when the test ends
+/// without a failure (a failed test's folder stays, to be looked at).
+class ScratchDir : public std::filesystem::path {
+ public:
+  explicit ScratchDir(const std::filesystem::path& p) : std::filesystem::path(p) {
+    std::filesystem::remove_all(*this);
+    std::filesystem::create_directories(*this);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  ~ScratchDir() {
+    std::error_code ec;
+    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(*this, ec);
+  }
+};
+
+inline ScratchDir scratch(const std::string& name) {
+  return ScratchDir(std::filesystem::temp_directory_path() / ("seiche_app_" + name + "_" + std::to_string(getpid())));
 }
 
 /// Runs `seiche ARGS` (ARGS already shell-quoted as needed).

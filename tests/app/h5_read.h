@@ -9,15 +9,10 @@
 namespace seiche_test {
 
 /// The doubles of dataset `path` ("/timeseries/time"), empty if missing;
-/// its `units` attribute into `units` if asked. With `live`, HDF5's file
-/// locking is off for this open, as a reader of a running run needs.
-inline std::vector<double> read_dataset(const std::string& file, const std::string& path, std::string* units = nullptr,
-                                        bool live = false) {
+/// its `units` attribute into `units` if asked.
+inline std::vector<double> read_dataset(const std::string& file, const std::string& path, std::string* units = nullptr) {
   std::vector<double> v;
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  if (live) H5Pset_file_locking(fapl, false, true);
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, fapl);
-  H5Pclose(fapl);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) return v;
   const hid_t set = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
   if (set >= 0) {

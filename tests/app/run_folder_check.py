@@ -11,6 +11,12 @@ python3-meshio. Exit 0 and one line per check; exit 1 with the first problem.
         and the times increase, every sidecar is whole XML whose every
         DataItem names a dataset run.h5 holds with the stated dimensions, and
         meshio reads it
+    /usr/bin/python3 tests/app/run_folder_check.py export RUN_DIR EXPORT_DIR DT
+        `seiche export --csv --dt DT --vtk` output: timeseries.csv holds every
+        series of run.h5 under `name (units)` on a uniform grid of step DT,
+        equal to run.h5's rows interpolated there; each kind's .pvd lists every
+        snapshot at its time, and each .vtu, read with meshio, gives exactly
+        run.h5's points, cells and arrays
 """
 import glob
 import os
@@ -110,9 +116,62 @@ def check_killed(run):
     print(f"killed run: {len(t)} rows to t = {t[-1]:.4f} s, {len(sidecars)} sidecars, {n_items} data items, all readable")
 
 
+def check_export(run, exported, dt):
+    dt = float(dt)
+    with h5py.File(os.path.join(run, "run.h5"), "r") as h5:
+        ts = h5["timeseries"]
+        t = ts["time"][()]
+        with open(os.path.join(exported, "timeseries.csv")) as f:
+            header = f.readline().rstrip("\n").split(",")
+        table = np.loadtxt(os.path.join(exported, "timeseries.csv"), delimiter=",", skiprows=1, ndmin=2)
+        if header[0] != "time (s)":
+            fail(f"timeseries.csv: first column '{header[0]}'")
+        grid = table[:, 0]
+        if abs(grid[0] - t[0]) > 1e-15 or np.max(np.abs(np.diff(grid) - dt)) > 1e-12 or grid[-1] > t[-1] + 1e-12 \
+                or t[-1] - grid[-1] >= dt:
+            fail(f"timeseries.csv: the grid {grid[0]} .. {grid[-1]} s is not uniform at {dt} s over {t[0]} .. {t[-1]} s")
+        names = sorted(n for n in ts if n != "time")
+        units = [ts[n].attrs["units"] for n in names]
+        units = [u.decode() if isinstance(u, bytes) else str(u) for u in units]
+        expected = ["time (s)"] + [f"{n} ({u})" if u else n for n, u in zip(names, units)]
+        if header != expected:
+            fail(f"timeseries.csv: header {header[:4]}..., expected {expected[:4]}...")
+        for k, n in enumerate(names):
+            if not np.allclose(table[:, k + 1], np.interp(grid, t, ts[n][()]), rtol=1e-14, atol=0.0):
+                fail(f"timeseries.csv: '{n}' is not run.h5's series interpolated on the grid")
+        print(f"timeseries.csv: {len(grid)} rows at {dt} s, {len(names)} series equal to run.h5")
+        for kind in sorted(h5["fields"]):
+            groups = sorted(h5["fields/" + kind].keys())
+            root = ET.parse(os.path.join(exported, kind + ".pvd")).getroot()
+            sets = list(root.iter("DataSet"))
+            if len(sets) != len(groups):
+                fail(f"{kind}.pvd lists {len(sets)} data sets, run.h5 holds {len(groups)} snapshots")
+            n_arrays = 0
+            for ds, key in zip(sets, groups):
+                g = h5[f"fields/{kind}/{key}"]
+                if float(ds.get("timestep")) != float(g.attrs["time"]):
+                    fail(f"{kind}.pvd: {ds.get('file')} at {ds.get('timestep')}, run.h5 says {g.attrs['time']}")
+                mesh = meshio.read(os.path.join(exported, ds.get("file")))
+                if not np.array_equal(mesh.points[:, :2], g["points"][()]) or np.any(mesh.points[:, 2] != 0.0):
+                    fail(f"{ds.get('file')}: the points differ from run.h5")
+                kind_cells = "quad" if "quads" in g else "vertex"
+                expected_cells = g["quads"][()] if "quads" in g else np.arange(len(mesh.points)).reshape(-1, 1)
+                if len(mesh.cells) != 1 or mesh.cells[0].type != kind_cells or \
+                        not np.array_equal(mesh.cells[0].data, expected_cells):
+                    fail(f"{ds.get('file')}: cells {[c.type for c in mesh.cells]} differ from run.h5")
+                arrays = {**mesh.point_data, **{k: v[0] for k, v in mesh.cell_data.items()}}
+                stored = [k for k in g.keys() if k not in ("points", "quads", "vertices")]
+                if sorted(arrays) != sorted(stored):
+                    fail(f"{ds.get('file')}: arrays {sorted(arrays)}, run.h5 holds {sorted(stored)}")
+                for k in stored:
+                    if not np.array_equal(np.asarray(arrays[k]).reshape(g[k].shape), g[k][()]):
+                        fail(f"{ds.get('file')}: '{k}' differs from run.h5")
+                    n_arrays += 1
+            print(f"{kind}.pvd: {len(sets)} snapshots, {n_arrays} arrays equal to run.h5")
+
 
 if __name__ == "__main__":
-    checks = {"sidecars": check_sidecars, "killed": check_killed}
-    if len(sys.argv) != 3 or sys.argv[1] not in checks:
-        fail("usage: run_folder_check.py sidecars|killed RUN_DIR")
-    checks[sys.argv[1]](sys.argv[2])
+    checks = {"sidecars": (check_sidecars, 1), "killed": (check_killed, 1), "export": (check_export, 3)}
+    if len(sys.argv) < 3 or sys.argv[1] not in checks or len(sys.argv) != 2 + checks[sys.argv[1]][1]:
+        fail("usage: run_folder_check.py sidecars|killed RUN_DIR | export RUN_DIR EXPORT_DIR DT")
+    checks[sys.argv[1]][0](*sys.argv[2:])

@@ -19,6 +19,42 @@ TEST(Cli, HelpAndVersionExitZero) {
   EXPECT_NE(r.out.find("deal.II 9."), std::string::npos) << r.out;
 }
 
+// Each command has its own help page, the same text `seiche --help` lists.
+TEST(Cli, EachCommandHasItsOwnHelp) {
+  const auto dir = scratch("command_help");
+  const auto all = run_seiche("--help", dir);
+  for (const char* name : {"run", "check", "modes", "plot", "export"}) {
+    const std::string cmd = name;
+    const auto r = run_seiche(cmd + " --help", dir);
+    EXPECT_EQ(r.code, 0) << cmd << ": " << r.err;
+    EXPECT_EQ(r.out.rfind("usage:\n  seiche " + cmd + " ", 0), 0u) << r.out;
+    const std::string first = r.out.substr(7, r.out.find('\n', 7) - 7);
+    EXPECT_NE(all.out.find(first), std::string::npos) << "seiche --help lacks: " << first;
+    EXPECT_EQ(r.out.find("seiche " + std::string(cmd == std::string("run") ? "check" : "run") + " SCENE"),
+              std::string::npos) << cmd << "'s page shows another command:\n" << r.out;
+  }
+  EXPECT_EQ(run_seiche("check " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml -h", dir).code, 0);
+}
+
+// plot and export refuse a path that is not a run with one line and exit 2,
+// not a Python traceback (issue 13, item 15).
+TEST(Cli, PlotAndExportRefuseAPathThatIsNotARun) {
+  const auto dir = scratch("not_a_run");
+  const std::string text = write_scene(dir, "notes.h5", "not HDF5\n");
+  for (const std::string& cmd : {"plot '" + text + "'", "export '" + text + "' --csv"}) {
+    const auto r = run_seiche(cmd, dir);
+    EXPECT_EQ(r.code, 2) << cmd << ": " << r.err;
+    EXPECT_NE(r.err.find("notes.h5: not an HDF5 file"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
+  }
+  auto r = run_seiche("export '" + (dir / "missing").string() + "' --vtk", dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("missing: no such file or folder"), std::string::npos) << r.err;
+  r = run_seiche("export '" + text + "'", dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("give --csv, --vtk or both"), std::string::npos) << r.err;
+}
+
 TEST(Cli, BadInvocationsExitTwo) {
   const auto dir = scratch("bad_invocation");
   auto r = run_seiche("", dir);

@@ -69,6 +69,32 @@ TEST(Runs, XdmfSidecarsReadWithMeshio) {
   EXPECT_NE(said.find("plate.xdmf: 3 steps"), std::string::npos) << said;
 }
 
+// `seiche export` (issue 14): the time series on a uniform grid as CSV, and
+// the snapshots as .vtu files with a .pvd series per kind, each equal to
+// run.h5 (checked with h5py and meshio by tests/app/run_folder_check.py).
+TEST(Runs, ExportWritesCsvAndVtkEqualToTheRun) {
+  const auto dir = scratch("export");
+  const auto out = dir / "out";
+  const auto exported = dir / "exported";
+  auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/wet_free_vibration.yaml --output '" + out.string() +
+                          "' --set fluid.dx=0.006 --set time.end=0.004 --set output.snapshot_interval=0.002 --quiet",
+                      dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_seiche("export '" + out.string() + "' --csv --dt 0.0005 --vtk --output '" + exported.string() + "'", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("timeseries.csv"), std::string::npos) << r.out;
+  const auto log = dir / "export.txt";
+  const std::string cmd = "/usr/bin/python3 '" SEICHE_SOURCE_DIR "/tests/app/run_folder_check.py' export '" +
+                          out.string() + "' '" + exported.string() + "' 0.0005 > '" + log.string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  const std::string said = slurp(log);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << said;
+  std::printf("%s", said.c_str());
+  EXPECT_NE(said.find("timeseries.csv: 9 rows at 0.0005 s"), std::string::npos) << said;
+  EXPECT_NE(said.find("particles.pvd: 3 snapshots"), std::string::npos) << said;
+  EXPECT_NE(said.find("plate.pvd: 3 snapshots"), std::string::npos) << said;
+}
+
 // A figure measured on a free motion is not made up from a forced one
 // (issue 14): a dry plate under a sine table motion to the end has no free
 // period or damping ratio, and /meta says why.
@@ -138,14 +164,15 @@ pid_t spawn_seiche(const std::vector<std::string>& args, const std::filesystem::
   return pid;
 }
 
-// Waits until the run has written rows past t = `t_min` (read with HDF5's
-// file locking off, as a reader of a live run must), at most 60 s.
+// Waits until the run has written rows past t = `t_min`, at most 60 s. It
+// opens the live run.h5 as any reader does, with HDF5's default file
+// locking: the writer takes no lock, so a running run can be read.
 bool wait_for_rows(const std::string& h5, double t_min) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // a half-written file is expected here
   for (int i = 0; i < 600; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (!std::filesystem::exists(h5)) continue;
-    const auto t = read_dataset(h5, "/timeseries/time", nullptr, true);
+    const auto t = read_dataset(h5, "/timeseries/time");
     if (!t.empty() && t.back() > t_min) return true;
   }
   return false;
@@ -288,6 +315,15 @@ TEST(Runs, AFullDiskStopsTheRunWithItsRowsReadable) {
   EXPECT_EQ(status.rfind("failed: the disk holding", 0), 0u) << status;
   ASSERT_GT(t.size(), 100u);
   EXPECT_EQ(x.size(), t.size());
+  // A disk already full at the start: the same message, and no run.h5.
+  ASSERT_NE(std::system(("dd if=/dev/zero of='" + (disk / "fill").string() + "' bs=4096 2>/dev/null").c_str()), 0);
+  const auto full = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --output '" +
+                                   (disk / "o2").string() + "' --quiet",
+                               dir);
+  EXPECT_EQ(full.code, 1) << full.err;
+  EXPECT_NE(full.err.find("the disk holding '" + (disk / "o2").string() + "' is full"), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find("creating run.h5 needs about"), std::string::npos) << full.err;
+  EXPECT_FALSE(std::filesystem::exists(disk / "o2" / "run.h5"));
 }
 
 // Output-folder problems are the user's: exit 2 before anything runs, with
