@@ -255,16 +255,21 @@ void write_results(const ModesRequest& r, const Scene& scene, const solid::Hydro
   }
   if (forced) {
     std::vector<TableColumn> cols;
-    for (std::size_t q = 0; q < forced->names.size(); ++q)
-      cols.push_back({forced->names[q], forced->names[q] + "_m", "m", forced->value[q]});
-    TableColumn acc{"table_acceleration", "table_acceleration_m_s2", "m/s^2", {}};
-    for (double t : forced->time) acc.values.push_back(scene.common.body_force.excitation->acceleration(t));
-    cols.push_back(std::move(acc));
+    for (std::size_t q = 0; q < forced->names.size(); ++q) {
+      const std::string& n = forced->names[q];
+      const bool force = n.rfind("force_x_", 0) == 0;  // a rigid wall's load; the rest are displacements
+      cols.push_back({n, n + (force ? "_N_m" : "_m"), force ? "N/m" : "m", forced->value[q]});
+    }
+    if (scene.common.body_force.excitation) {
+      TableColumn acc{"table_acceleration", "table_acceleration_m_s2", "m/s^2", {}};
+      for (double t : forced->time) acc.values.push_back(scene.common.body_force.excitation->acceleration(t));
+      cols.push_back(std::move(acc));
+    }
     write_table(h5, "/forced", r.output + "/forced.csv", 10, {"time", "time_s", "s", forced->time}, cols);
     h5.attribute("/forced", "sloshing_damping_ratio", r.sloshing_damping);
     h5.attribute("/forced", "input",
-                 "the scene's table motion from rest, plates in their static state, water at rest; displacements about "
-                 "the static state");
+                 "the scene's table motion and each rigid wall's sine motion, from rest: plates in their static state, "
+                 "water at rest; displacements about the static state, force_x_<wall> the water's force on the wall");
   }
 }
 
@@ -395,8 +400,25 @@ int run_modes(const ModesRequest& r) {
   if (r.release)
     rel = std::make_unique<solid::ReleaseResponse>(hm.release(r.release_end, r.release_dt, r.sloshing_damping));
   std::unique_ptr<solid::ReleaseResponse> forced;
-  if (r.forced)
-    forced = std::make_unique<solid::ReleaseResponse>(hm.forced(r.forced_end, r.forced_dt, r.sloshing_damping));
+  if (r.forced) {
+    // The table's motion drives the plates and gauges; each rigid wall's
+    // own sine motion gives its force history (from rest, as the run).
+    forced = std::make_unique<solid::ReleaseResponse>();
+    if (scene.common.body_force.excitation) {
+      *forced = hm.forced(r.forced_end, r.forced_dt, r.sloshing_damping);
+    }
+    for (std::size_t w = 0; w < ms.rigid.size(); ++w) {
+      const auto [amp, freq] = ms.rigid_sine[w];
+      if (freq <= 0.0) continue;
+      const solid::ReleaseResponse f = hm.rigid_sine_forced(static_cast<int>(hm.plates().size() + w), amp, freq,
+                                                            r.forced_end, r.forced_dt, r.sloshing_damping);
+      forced->time = f.time;
+      forced->names.push_back("force_x_" + ms.rigid_names[w]);
+      forced->value.push_back(f.value[0]);
+    }
+    if (forced->names.empty())
+      throw InputError("--forced needs a table excitation or a rigid wall moving as a sine along x");
+  }
   std::cout << std::setprecision(3) << "time: mesh and plates " << z.seconds_mesh << " s, added mass "
             << z.seconds_added_mass << " s, eigenproblem " << z.seconds_eigen << " s\n";
   if (resp) {

@@ -3,13 +3,19 @@
 in phase with the displacement and in quadrature, from a run file.
 
     /usr/bin/python3 benchmarks/ladder/harmonic_force.py RUN.h5 --frequency F --amplitude A
-        [--t0 1.0] [--t1 END] [--suffix ""]
+        [--t0 1.0] [--t1 END] [--suffix ""] [--linear MODES.h5 --wall NAME]
 
 Least squares of F(t) = pressure_force_x + contact_force_x on
 [c0 + c1 t + a sin(w t) + b cos(w t)] over whole cycles in [t0, t1]. Prints
 a (in phase with the displacement A sin(w t), N/m), b (in phase with the
 velocity), the in-phase force per unit displacement a / A (N/m per m) and the
-added mass a / (A w^2) (kg/m).
+added mass a / (A w^2) (kg/m), and the work the wall does on the water per
+cycle: pi A (-b) from the fit, and from the run's energy series (minus the
+change of `work_pressure_structures` over the window, every step's force
+times its displacement, so no sampling of the force's noise enters).
+With --linear, the same fit of linear theory's force on the wall from rest
+(`seiche modes SCENE --forced T:DT --output LIN`, /forced/force_x_<wall>)
+over the same window: the reference a run from rest should meet.
 """
 import argparse
 
@@ -25,22 +31,49 @@ def main():
     ap.add_argument("--t0", type=float, default=1.0)
     ap.add_argument("--t1", type=float, default=None)
     ap.add_argument("--suffix", default="")
+    ap.add_argument("--linear", help="modes.h5 of `seiche modes --forced` on the run's scene")
+    ap.add_argument("--wall", default="plate", help="the rigid wall's name in --linear (default: plate)")
     a = ap.parse_args()
     with h5py.File(a.file, "r") as f:
         ts = f["timeseries"]
         t = ts["time"][()]
         F = ts["pressure_force_x" + a.suffix][()] + ts["contact_force_x" + a.suffix][()]
+        work = ts["work_pressure_structures"][()] if "work_pressure_structures" in ts else None
     w = 2 * np.pi * a.frequency
     t1 = a.t1 if a.t1 is not None else t[-1]
-    n_cycles = np.floor((t1 - a.t0) * a.frequency)
+    n_cycles = np.floor((t1 - a.t0) * a.frequency + 1e-9)
     t1 = a.t0 + n_cycles / a.frequency
-    m = (t >= a.t0) & (t <= t1)
-    X = np.column_stack([np.ones(m.sum()), t[m], np.sin(w * t[m]), np.cos(w * t[m])])
-    c, *_ = np.linalg.lstsq(X, F[m], rcond=None)
-    resid = F[m] - X @ c
-    print(f"{a.file}: f = {a.frequency} Hz, A = {a.amplitude} m, {int(n_cycles)} cycles in [{a.t0}, {t1:.3f}] s")
-    print(f"  in phase with displacement {c[2]:.4f} N/m, with velocity {c[3]:.4f} N/m, residual RMS {resid.std():.4f} N/m")
-    print(f"  force per unit displacement {c[2] / a.amplitude:.2f} N/m per m, added mass {c[2] / (a.amplitude * w * w):.3f} kg/m")
+
+    def fit(t, F):
+        m = (t >= a.t0 - 1e-9) & (t <= t1 + 1e-9)
+        X = np.column_stack([np.ones(m.sum()), t[m], np.sin(w * t[m]), np.cos(w * t[m])])
+        c, *_ = np.linalg.lstsq(X, F[m], rcond=None)
+        return c, (F[m] - X @ c).std()
+
+    def report(label, c, resid, per_cycle_energy=None):
+        print(f"{label}: f = {a.frequency} Hz, A = {a.amplitude} m, {int(n_cycles)} cycles in [{a.t0}, {t1:.3f}] s")
+        print(f"  in phase with displacement {c[2]:.4f} N/m, with velocity {c[3]:.4f} N/m, residual RMS {resid:.4f} N/m")
+        print(f"  force per unit displacement {c[2] / a.amplitude:.2f} N/m per m, added mass {c[2] / (a.amplitude * w * w):.3f} kg/m")
+        line = f"  work on the water per cycle: {-np.pi * a.amplitude * c[3]:.3e} J/m from the fit"
+        if per_cycle_energy is not None:
+            line += f", {per_cycle_energy:.3e} J/m from the energy series"
+        print(line)
+
+    c, resid = fit(t, F)
+    energy = None
+    if work is not None:
+        i0, i1 = np.searchsorted(t, a.t0), min(np.searchsorted(t, t1), len(t) - 1)
+        energy = -(work[i1] - work[i0]) / ((t[i1] - t[i0]) * a.frequency)
+    report(a.file, c, resid, energy)
+    if a.linear:
+        with h5py.File(a.linear, "r") as f:
+            name = "forced/force_x_" + a.wall
+            if name not in f:
+                raise SystemExit(f"{a.linear}: no /{name} (run `seiche modes SCENE --forced T:DT --output DIR`)")
+            tl, Fl = f["forced/time"][()], f[name][()]
+        cl, rl = fit(tl, Fl)
+        report(f"linear theory from rest ({a.linear})", cl, rl)
+        print(f"  run against linear from rest: in phase {100 * (c[2] / cl[2] - 1):+.1f} %")
 
 
 if __name__ == "__main__":

@@ -718,4 +718,70 @@ ReleaseResponse HydroelasticModes::forced(double t_end, double dt, double sloshi
   return r;
 }
 
+ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, double amplitude, double frequency, double t_end,
+                                                     double dt, double sloshing_damping) const {
+  const Impl& m = *impl_;
+  SEICHE_CHECK(structure >= static_cast<int>(m.lin.size()) &&
+                   structure < static_cast<int>(m.lin.size() + m.scene.rigid.size()),
+               "seiche modes: no such rigid wall");
+  SEICHE_CHECK(m.n_s > 0, "seiche modes: the rigid wall's forced history needs the free surface");
+  SEICHE_CHECK(t_end > 0.0 && dt > 0.0 && frequency > 0.0, "seiche modes: the forced history needs t_end, dt, f > 0");
+  // The wall's displacement w(t) joins the unknowns q as a prescribed one.
+  // Its flux column b (unit x velocity of its wet faces) gives the mass
+  // coupling M_qw = rho B^T K^+ b and M_ww = rho b^T K^+ b. With q = Q y:
+  //   y_k'' + D_k y_k' + lambda_k y_k = -c_k w'',  c = Q^T M_qw,
+  // and the water's force on the wall, -(M_wq q'' + M_ww w''), is
+  //   F = sum_k c_k (lambda_k y_k + D_k y_k') + (sum_k c_k^2 - M_ww) w''.
+  // w = A sin(omega t) from rest: the velocity jumps to A omega at t = 0 (as
+  // the SPH wall's does), which starts each mode with y_k' = -c_k A omega;
+  // then w'' = -A omega^2 sin(omega t), linear between samples, and each
+  // mode is stepped exactly as in forced().
+  Vec b = Vec::Zero(m.pf.n_dofs);
+  double net = 0.0, total = 0.0;
+  for (const WetPoint& wp : m.pf.wet)
+    if (wp.solid == structure)
+      for (const auto& [i, ni] : wp.phi) {
+        b[i] += ni * wp.normal.x() * wp.jxw;
+        net += ni * wp.normal.x() * wp.jxw;
+        total += std::abs(ni * wp.normal.x() * wp.jxw);
+      }
+  SEICHE_CHECK(std::abs(net) <= 1e-9 * total, "seiche modes: the rigid wall's translation changes the water's volume");
+  const Dense phi = m.solver->solve(Dense(b));
+  const Vec M_qw = m.rho * (m.B.transpose() * phi.col(0));
+  const double M_ww = m.rho * b.dot(phi.col(0));
+  const Vec c = m.Q.transpose() * M_qw;
+  const Vec D = m.modal_damping_diagonal(m.damping_on_modes(), sloshing_damping);
+  const double w = 2.0 * kPi * frequency;
+  const int n_t = static_cast<int>(std::floor(t_end / dt + 1e-9)) + 1;
+  std::vector<double> acc(n_t);
+  ReleaseResponse r;
+  for (int i = 0; i < n_t; ++i) {
+    r.time.push_back(i * dt);
+    acc[i] = -amplitude * w * w * std::sin(w * i * dt);
+  }
+  r.names = {"force_x"};
+  r.value.assign(1, std::vector<double>(n_t, 0.0));
+  std::vector<double>& F = r.value[0];
+  for (int i = 0; i < n_t; ++i) F[i] = (c.squaredNorm() - M_ww) * acc[i];
+  for (int k = 0; k < c.size(); ++k) {
+    Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+    A(0, 1) = 1.0;
+    A(1, 0) = -m.lambda[k];
+    A(1, 1) = -D[k];
+    A(1, 2) = -c[k];
+    A(2, 3) = 1.0;
+    const Eigen::Matrix4d E = (A * dt).exp();
+    double y = 0.0, v = -c[k] * amplitude * w;
+    F[0] += c[k] * D[k] * v;
+    for (int i = 0; i + 1 < n_t; ++i) {
+      const double slope = (acc[i + 1] - acc[i]) / dt;
+      const double y1 = E(0, 0) * y + E(0, 1) * v + E(0, 2) * acc[i] + E(0, 3) * slope;
+      v = E(1, 0) * y + E(1, 1) * v + E(1, 2) * acc[i] + E(1, 3) * slope;
+      y = y1;
+      F[i + 1] += c[k] * (m.lambda[k] * y + D[k] * v);
+    }
+  }
+  return r;
+}
+
 }  // namespace seiche::solid

@@ -349,14 +349,57 @@ TEST(Modes, CantileverHoldingWaterMatchesAssumedModes) {
   }
 }
 
+namespace {
+
+// The paper plate's shape as a rigid wall in the middle of 0.30 x 0.10 m of water.
+ModesScene tank_with_rigid_plate() {
+  ModesScene s = tank(0.30, 0.10);
+  s.rigid = {{Vec2(0.1485, 0.0), Vec2(0.1515, 0.08)}};
+  return s;
+}
+
+ModesOptions one_mode() {
+  ModesOptions o;
+  o.count = 1;
+  return o;
+}
+
+}  // namespace
+
+// A rigid wall moved as A sin(omega t) from rest: once the modes it starts
+// (damped here at 1 %) have died out, its force history is the harmonic
+// force of rigid_translation_force(), in phase with the displacement.
+TEST(Modes, RigidWallForcedHistorySettlesOnTheHarmonicForce) {
+  const HydroelasticModes m(tank_with_rigid_plate(), one_mode());
+  const double A = 0.002, dt = 1e-3;
+  for (const double f : {2.0, 5.0}) {
+    const double w = 2 * pi * f, t_end = 120.0;
+    const auto r = m.rigid_sine_forced(0, A, f, t_end, dt, 0.01);
+    ASSERT_EQ(r.names, std::vector<std::string>{"force_x"});
+    // Least squares of the last 10 cycles on sin and cos.
+    double ss = 0, sc = 0, cc = 0, fs = 0, fc = 0;
+    for (std::size_t i = 0; i < r.time.size(); ++i) {
+      if (r.time[i] < t_end - 10.0 / f) continue;
+      const double sn = std::sin(w * r.time[i]), cs = std::cos(w * r.time[i]), F = r.value[0][i];
+      ss += sn * sn, sc += sn * cs, cc += cs * cs, fs += F * sn, fc += F * cs;
+    }
+    const double det = ss * cc - sc * sc, a = (fs * cc - fc * sc) / det, b = (fc * ss - fs * sc) / det;
+    const double steady = m.rigid_translation_force(0, f) * A;
+    std::printf("rigid wall at %g Hz from rest, last 10 of %g s: in phase %.5f N/m, quadrature %.5f N/m; "
+                "harmonic %.5f N/m (%+.3f %%)\n", f, t_end, a, b, steady, 100 * (a / steady - 1));
+    EXPECT_NEAR(a / steady, 1.0, 0.01) << f << " Hz";
+    EXPECT_LT(std::abs(b), 0.05 * std::abs(a)) << f << " Hz";
+    // At the start the water is at rest: the force is the impulsive one only.
+    EXPECT_LT(std::abs(r.value[0][0]), 0.5 * std::abs(steady)) << f << " Hz";
+  }
+}
+
 // The force on a rigidly translating structure with the free surface tends,
 // at high frequency, to omega^2 times the added mass with phi = 0 on the
 // surface (the waves it raises become short and carry no load).
 TEST(Modes, RigidTranslationForceTendsToTheHighFrequencyAddedMass) {
-  ModesScene s = tank(0.30, 0.10);
-  s.rigid = {{Vec2(0.1485, 0.0), Vec2(0.1515, 0.08)}};
-  ModesOptions o;
-  o.count = 1;
+  ModesScene s = tank_with_rigid_plate();
+  ModesOptions o = one_mode();
   const HydroelasticModes free(s, o);
   s.solid = seiche::solid::testing::paper_params(2, 40, 2);  // the same faces as a plate, for added_mass()
   s.rigid.clear();

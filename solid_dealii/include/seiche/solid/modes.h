@@ -148,6 +148,16 @@ class HydroelasticModes {
   /// water at rest, as an SPH-FEM run does. Damping as in release(); the
   /// tip and gauges are about the static state; `modal_amplitude` is empty.
   ReleaseResponse forced(double t_end, double dt, double sloshing_damping) const;
+  /// The water's horizontal force (N/m, time series "force_x") on rigid wall
+  /// `structure` (numbered after the plates) moved as A sin(2 pi f t) along x
+  /// from t = 0, the water at rest and its surface flat before: the
+  /// wall's velocity jumps to A omega at t = 0, as an SPH run's does. Modal
+  /// superposition over every mode, each integrated exactly (as forced());
+  /// damping as in release(). The linear reference from rest for a rigid
+  /// wall's load: near a sloshing mode the steady state of
+  /// rigid_translation_force() is reached only after many cycles.
+  ReleaseResponse rigid_sine_forced(int structure, double amplitude, double frequency, double t_end, double dt,
+                                    double sloshing_damping) const;
   /// Added mass (kg/m) of plate `plate` moving with the velocity field v(x)
   /// (per unit amplitude) on its wet faces, with phi = 0 on the still
   /// surface: rho * int phi dphi/dn ds.
