@@ -7,7 +7,8 @@ Run with Debian's interpreter (python3-matplotlib, python3-h5py):
         [--labels A B ...] [--snapshots auto|none|T1,T2,...] [--t-max T]
 
 One file: excitation.png (table acceleration, velocity, displacement),
-kinetic_energy.png, tip_displacement.png (x and y), water_level.png (every
+kinetic_energy.png, tip_displacement.png (x and y), probe_pressure.png (every
+pressure_<probe> series, Pa), water_level.png (every
 water_level_* series) and snapshots.png (particles coloured by pressure, the
 plate by von Mises stress, at the first five peaks of the tip displacement, or
 at the given times). Several files: the same time-series figures with every
@@ -51,6 +52,7 @@ FIGURES = [
     ]),
 ]
 WATER_LEVEL_PREFIX = "water_level_"
+PROBE_PREFIX = "pressure_"
 N_AUTO_SNAPSHOTS = 5
 
 
@@ -64,6 +66,13 @@ def water_level_panels(runs):
     order = {"water_level_left": 0, "water_level_right": 1}
     names.sort(key=lambda n: (order.get(n, 2), n))
     return [([n], "water level " + n[len(WATER_LEVEL_PREFIX):]) for n in names]
+
+
+def probe_panels(runs):
+    """One panel per pressure probe: the series `pressure_<probe>` in Pa (the
+    coupler's `pressure_force_*` in N/m are loads, not probes)."""
+    names = sorted({n for r in runs for n in r.series if n.startswith(PROBE_PREFIX) and r.units[n] == "Pa"})
+    return [([n], "pressure at " + n[len(PROBE_PREFIX):]) for n in names]
 
 
 def with_plate_suffixes(runs, panels):
@@ -82,6 +91,7 @@ def plot_time_series(runs, out_dir, prefix, t_max):
     written = []
     figures = [(name, title, with_plate_suffixes(runs, panels)) for name, title, panels in FIGURES]
     figures.append(("water_level", "Water level at the walls (above the floor)", water_level_panels(runs)))
+    figures.append(("probe_pressure", "Pressure at the probes", probe_panels(runs)))
     for fig_name, title, panels in figures:
         present = [(names, what) for names, what in panels if any(r.get(n) is not None for r in runs for n in names)]
         if not present:

@@ -31,6 +31,7 @@ def write(path, name, wet, plate):
     if wet:
         eta = 0.01 * np.sin(2 * np.pi * t / 0.702) * np.exp(-0.5 * t)
         series.update({"water_level_left": (0.1 + eta, "m"), "water_level_right": (0.1 - eta, "m"),
+                       "pressure_floor": (981.0 + 9810.0 * eta, "Pa"), "pressure_force_x": (0.3 * eta, "N/m"),
                        "kinetic_energy_per_mass_fluid": (0.5 * np.gradient(eta, t)**2, "J/kg")})
     with h5py.File(path, "w") as f:
         m = f.create_group("meta")
@@ -73,7 +74,7 @@ EOF
   --snapshots 0.2,0.5 > "$work/two.txt"
 
 fail=0
-for f in one/summary.txt two/summary.txt one/excitation.png one/kinetic_energy.png one/tip_displacement.png one/water_level.png \
+for f in one/summary.txt two/summary.txt one/excitation.png one/kinetic_energy.png one/tip_displacement.png one/water_level.png one/probe_pressure.png \
          one/snapshots.png two/compare_excitation.png two/compare_tip_displacement.png \
          two/compare_water_level.png two/snapshots_wet.png two/snapshots_dry.png; do
   if [ ! -s "$work/$f" ]; then

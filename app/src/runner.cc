@@ -27,8 +27,11 @@ std::string clock_text(double seconds) {
   return buf;
 }
 
-// Progress on stderr: simulated time, steps per second, time left. On a
-// terminal one line is rewritten; otherwise a line every 10 s.
+// Progress on stderr: simulated time and its share of the end, steps per
+// second, time left. On a terminal one line is rewritten; otherwise a line
+// every 10 s. The time left uses a moving average of the simulated time per
+// wall second (a weight of 0.2 per line on a terminal, 0.5 off it), so that
+// one slow or fast half second does not swing it.
 class Progress {
  public:
   Progress(double t_end, bool quiet) : t_end_(t_end), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
@@ -40,10 +43,13 @@ class Progress {
     if (!force && (elapsed < 2.0 || since < (tty_ ? 0.5 : 10.0))) return;
     const double rate = (step - last_step_) / std::max(since, 1e-9);
     const double sim_rate = (t - last_t_) / std::max(since, 1e-9);
-    const double left = sim_rate > 0 ? (t_end_ - t) / sim_rate : INFINITY;
+    const double weight = tty_ ? 0.2 : 0.5;
+    avg_sim_rate_ = avg_sim_rate_ > 0.0 ? (1.0 - weight) * avg_sim_rate_ + weight * sim_rate : sim_rate;
+    const double left = avg_sim_rate_ > 0 ? (t_end_ - t) / avg_sim_rate_ : INFINITY;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "t = %.4f / %.4f s  step %ld  %.0f steps/s  elapsed %s  left %s", t, t_end_,
-                  step, rate, clock_text(elapsed).c_str(), clock_text(left).c_str());
+    std::snprintf(buf, sizeof buf, "t = %.4f / %.4f s (%3.0f %%)  step %ld  %.0f steps/s  elapsed %s  left %s", t,
+                  t_end_, t_end_ > 0 ? 100.0 * t / t_end_ : 100.0, step, rate, clock_text(elapsed).c_str(),
+                  clock_text(left).c_str());
     std::cerr << (tty_ ? "\r" : "") << buf << (tty_ ? "   " : "\n") << std::flush;
     printed_ = true;
     last_ = now;
@@ -63,6 +69,7 @@ class Progress {
   Clock::time_point last_ = Clock::now();
   long last_step_ = 0;
   double last_t_ = 0.0;
+  double avg_sim_rate_ = 0.0;
 };
 
 // SIGINT and SIGTERM during a run: the first is noted and the time loop
@@ -156,10 +163,11 @@ double initial_dt(const Scene& scene, bool& fixed) {
                      " s (" + scene.kind + "): its sizes or material leave no step to take");
   if (fixed) {
     if (scene.common.dt > limit * (1.0 + 1e-12)) {
+      // Named where the value was given: the file's line, or --set.
       std::ostringstream os;
-      os << "time.dt: value " << scene.common.dt << " exceeds the stable time step " << limit
-         << " s of this scene; allowed: (0, " << limit << "], or 0 for automatic";
-      throw InputError(scene.root.where() + ": " + os.str());
+      os << "exceeds the stable time step " << limit << " s of this scene; allowed: (0, " << limit
+         << "], or 0 for automatic";
+      scene.root.child("time").fail("dt", os.str());
     }
     return checked_steps(scene, scene.common.dt);
   }

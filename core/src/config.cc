@@ -317,6 +317,13 @@ void ConfigNode::fail(const std::string& message) const {
   throw InputError(doc_->where(path_) + ": " + (path_.empty() ? std::string("<root>") : path_) + ": " + message);
 }
 
+// A key is looked up in a section: a scalar or a list where one is expected
+// (`--set solid.plates[0]=5`) is refused here, not as a missing key.
+void ConfigNode::expect_map() const {
+  const YAML::Node n = doc_->at(path_);
+  if (n.IsDefined() && !n.IsMap()) fail("expected a section of keys, got " + flow_text(n));
+}
+
 void ConfigNode::accept(const std::string& key) const { doc_->asked[path_].insert(key); }
 
 ConfigNode ConfigNode::child(const std::string& key) const {
@@ -326,6 +333,7 @@ ConfigNode ConfigNode::child(const std::string& key) const {
 }
 
 std::optional<ConfigNode> ConfigNode::optional_child(const std::string& key) const {
+  expect_map();
   doc_->asked[path_].insert(key);
   const std::string full = join(path_, key);
   const YAML::Node n = doc_->at(full);
@@ -350,6 +358,7 @@ std::vector<ConfigNode> ConfigNode::elements() const {
 // --- required values --------------------------------------------------------
 
 double ConfigNode::number(const std::string& key, Range r) const {
+  expect_map();
   doc_->asked[path_].insert(key);
   const YAML::Node n = doc_->at(join(path_, key));
   if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (" + r.describe() + ")");
@@ -361,6 +370,7 @@ double ConfigNode::number(const std::string& key, Range r) const {
 }
 
 int ConfigNode::integer(const std::string& key, int lo, int hi) const {
+  expect_map();
   doc_->asked[path_].insert(key);
   const YAML::Node n = doc_->at(join(path_, key));
   const std::string allowed = "integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
@@ -372,6 +382,7 @@ int ConfigNode::integer(const std::string& key, int lo, int hi) const {
 }
 
 bool ConfigNode::boolean(const std::string& key) const {
+  expect_map();
   doc_->asked[path_].insert(key);
   const YAML::Node n = doc_->at(join(path_, key));
   if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (true or false)");
@@ -382,6 +393,7 @@ bool ConfigNode::boolean(const std::string& key) const {
 }
 
 std::string ConfigNode::text(const std::string& key) const {
+  expect_map();
   doc_->asked[path_].insert(key);
   const YAML::Node n = doc_->at(join(path_, key));
   if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (a text)");
@@ -390,6 +402,7 @@ std::string ConfigNode::text(const std::string& key) const {
 }
 
 std::string ConfigNode::choice(const std::string& key, const std::vector<std::string>& allowed) const {
+  expect_map();
   doc_->asked[path_].insert(key);
   const YAML::Node n = doc_->at(join(path_, key));
   if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (one of: " + join_list(allowed) + ")");
@@ -400,6 +413,7 @@ std::string ConfigNode::choice(const std::string& key, const std::vector<std::st
 }
 
 std::vector<double> ConfigNode::numbers(const std::string& key, Range r, int min_size, int max_size) const {
+  expect_map();
   doc_->asked[path_].insert(key);
   const YAML::Node n = doc_->at(join(path_, key));
   const std::string sizes = (min_size == max_size) ? std::to_string(min_size)
@@ -431,6 +445,7 @@ std::vector<int> ConfigNode::integers(const std::string& key, int lo, int hi, in
 }
 
 std::vector<std::string> ConfigNode::texts(const std::string& key) const {
+  expect_map();
   doc_->asked[path_].insert(key);
   const YAML::Node n = doc_->at(join(path_, key));
   if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (a list of texts)");

@@ -110,6 +110,14 @@ INSTANTIATE_TEST_SUITE_P(
              "--max-memory: 'lots' must be a positive number of GB"},
         // Errors in what --set adds point to --set, not to the file (issue
         // 13, item 15).
+        Case{"dt_above_the_stable_step", replace(kBase, "dt: 1.0e-4", "dt: 1.0"), "",
+             "scene.yaml:2: time.dt: value 1.0: exceeds the stable time step 0.00088307 s of this scene; allowed: "
+             "(0, 0.00088307], or 0 for automatic"},
+        Case{"set_dt_above_the_stable_step", kBase, "--set time.dt=2",
+             "--set: time.dt: value 2: exceeds the stable time step 0.00088307 s of this scene; allowed: "
+             "(0, 0.00088307], or 0 for automatic"},
+        Case{"set_plate_not_a_section", kBase, "--set solid.plates[0]=5",
+             "--set: solid.plates[0]: expected a section of keys, got 5"},
         Case{"set_unknown_section", kBase, "--set frobnicate.x=1",
              "--set: frobnicate: unknown key 'frobnicate'; allowed here: coupling, excitation, fluid, gravity, name, "
              "output, solid, tank, time"},

@@ -155,6 +155,11 @@ pid_t spawn_seiche(const std::vector<std::string>& args, const std::filesystem::
   if (pid == 0) {
     const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
     if (!freopen(out.c_str(), "w", stdout) || !freopen(err.c_str(), "w", stderr)) _exit(127);
+    // The signals at their defaults, as from a terminal: a test run in the
+    // background of a non-interactive shell inherits SIGINT ignored, and a
+    // run keeps an ignored signal ignored.
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
     std::vector<char*> argv{const_cast<char*>(SEICHE_EXE)};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -162,6 +167,24 @@ pid_t spawn_seiche(const std::vector<std::string>& args, const std::filesystem::
     _exit(127);
   }
   return pid;
+}
+
+// A dry run of 1000 s into `out`, flushed every 0.1 s, to be stopped by a signal.
+pid_t spawn_long_dry_run(const std::filesystem::path& out, const std::filesystem::path& dir) {
+  return spawn_seiche({"run", SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml", "--output", out.string(), "--set",
+                       "time.end=1000", "--set", "output.flush_interval_s=0.1"},
+                      dir);
+}
+
+// Reaps the child within `seconds` (true), or kills it and returns false.
+bool reap_within(pid_t pid, double seconds, int& status) {
+  for (int i = 0; i < static_cast<int>(seconds * 20); ++i) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return false;
 }
 
 // Waits until the run has written rows past t = `t_min`, at most 60 s. It
@@ -200,9 +223,7 @@ TEST(Runs, SigtermStopsCleanlyAndARunningFolderIsRefused) {
   const auto dir = scratch("sigterm");
   const auto out = dir / "out";
   const std::string h5 = (out / "run.h5").string();
-  const pid_t pid = spawn_seiche({"run", SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml", "--output", out.string(),
-                                  "--set", "time.end=1000", "--set", "output.flush_interval_s=0.1"},
-                                 dir);
+  const pid_t pid = spawn_long_dry_run(out, dir);
   ASSERT_GT(pid, 0);
   ChildGuard guard{pid};
   ASSERT_TRUE(wait_for_rows(h5, 0.01)) << slurp(dir / "stderr.txt");
@@ -229,6 +250,43 @@ TEST(Runs, SigtermStopsCleanlyAndARunningFolderIsRefused) {
   EXPECT_EQ(x.size(), t.size());
   EXPECT_LT(t.back(), 1000.0);
   EXPECT_GT(read_dataset(h5, "/meta/wall_time_loop_s").size(), 0u);
+}
+
+// Ctrl-C ends the run like SIGTERM but with 130; a second signal before the
+// run has stopped ends it at once (issue 13, item 4). The child is stopped
+// while both signals are sent, so that both are pending when it continues.
+TEST(Runs, SigintStopsWith130AndASecondSignalEndsItAtOnce) {
+  const auto dir = scratch("sigint");
+  for (const bool twice : {false, true}) {
+    const auto out = dir / (twice ? "twice" : "once");
+    const std::string h5 = (out / "run.h5").string();
+    const pid_t pid = spawn_long_dry_run(out, dir);
+    ASSERT_GT(pid, 0);
+    ChildGuard guard{pid};
+    ASSERT_TRUE(wait_for_rows(h5, 0.01)) << slurp(dir / "stderr.txt");
+    if (twice) {
+      ASSERT_EQ(kill(pid, SIGSTOP), 0);
+    }
+    ASSERT_EQ(kill(pid, SIGINT), 0);
+    if (twice) {
+      ASSERT_EQ(kill(pid, SIGTERM), 0);
+      ASSERT_EQ(kill(pid, SIGCONT), 0);
+    }
+    int status = 0;
+    const bool reaped = reap_within(pid, 60.0, status);
+    guard.reaped = true;
+    ASSERT_TRUE(reaped) << "still running 60 s after the signal";
+    if (!twice) {
+      ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+      EXPECT_EQ(WEXITSTATUS(status), 130);
+      EXPECT_EQ(read_meta_text(h5, "status").rfind("interrupted: SIGINT at t = ", 0), 0u);
+    } else {
+      ASSERT_TRUE(WIFSIGNALED(status)) << "exited " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+      EXPECT_TRUE(WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM) << WTERMSIG(status);
+      EXPECT_EQ(read_meta_text(h5, "status"), "running");
+      EXPECT_GT(read_series(h5, "time").size(), 0u);  // the rows flushed before it stay
+    }
+  }
 }
 
 // SIGKILL at five moments while a wet run writes rows and snapshots often

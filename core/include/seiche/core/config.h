@@ -106,6 +106,7 @@ class ConfigNode {
 
  private:
   ConfigNode(std::shared_ptr<Impl> doc, std::string path);
+  void expect_map() const;
   std::shared_ptr<Impl> doc_;
   std::string path_;
 };
