@@ -119,6 +119,7 @@ bool FluidModel::redo_final_pass(double t, double dt) {
     rho_[i] -= half * drho_[i];
   }
   compute_rates(t + dt);
+  account_ghost_work(dt, true);
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
   for (long i = 0; i < n; ++i) {
     vel_[i] += half * (acc_[i] + ext_force_[i] / mass_[i]);

@@ -174,6 +174,13 @@ void FluidModel::record(TimeSeriesSink& out) const {
   const double ke = kinetic_energy();
   out.put("kinetic_energy_per_mass_fluid", "J/kg", m > 0.0 ? ke / m : 0.0);
   out.put("mechanical_energy_fluid", "J/m", ke + potential_energy() + internal_energy());
+  if (params_.structure_boundary == FluidParams::StructureBoundary::ghost && !walls_.empty()) {
+    // The structure ghosts' work on the water, kinetic and internal: against
+    // the structures' work through their loads (work_pressure_structures), what
+    // the boundary takes or gives (docs/fluid.md, "The ghost boundary's energy").
+    out.put("work_ghosts_kinetic_fluid", "J/m", ghost_work_[0]);
+    out.put("work_ghosts_internal_fluid", "J/m", ghost_work_[1]);
+  }
   for (const NamedPoint& p : params_.probes) out.put("pressure_" + p.name, "Pa", probe_pressure(p.point));
   out.put("n_particles", "1", static_cast<double>(pos_.size()));
 }

@@ -533,10 +533,13 @@ void FluidModel::force_loop() {
   const std::size_t n_walls = wall_loads_.size();
   const bool wall_images = kBarriers && n_walls > 0;
   if (wall_images) wall_buffer_.assign(2 * n_walls * static_cast<std::size_t>(n_threads_), Vec2::Zero());
+  constexpr int kPad = 8;  // doubles per thread: one cache line
+  ghost_power_buffer_.assign(kPad * static_cast<std::size_t>(n_threads_), 0.0);
 
 #pragma omp parallel num_threads(n_threads_)
   {
     Vec2* my_walls = wall_images ? wall_buffer_.data() + 2 * n_walls * omp_get_thread_num() : nullptr;
+    double* my_power = ghost_power_buffer_.data() + kPad * omp_get_thread_num();
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
       acc[i].setZero();
@@ -696,6 +699,9 @@ void FluidModel::force_loop() {
                     const Vec2 f(-mi * pax, -mi * pay);
                     my_walls[2 * wall] += (1.0 - eta) * f;
                     my_walls[2 * wall + 1] += eta * f;
+                    // What the pair gives the water: m_i a . v_i, and m_i p_i / rho_i^2 drho_i.
+                    my_power[0] += mi * (pax * vxi + pay * vyi);
+                    my_power[1] += mi * pi_ * (mj * cont - dd * mj / rhoj);
                   } else if (structure_image && wall_images && skind[k] == 1) {
                     // The wall's share: the normal component, equal and opposite,
                     // lumped at the ends of the edge the image was made across, at the
@@ -734,6 +740,11 @@ void FluidModel::force_loop() {
     }
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) xsph[i] *= eps;
+  }
+  ghost_power_[0] = ghost_power_[1] = 0.0;
+  for (int th = 0; th < n_threads_; ++th) {
+    ghost_power_[0] += ghost_power_buffer_[kPad * th];
+    ghost_power_[1] += ghost_power_buffer_[kPad * th + 1];
   }
   if (wall_images) {
     for (auto& l : wall_loads_) l = {};
@@ -976,6 +987,7 @@ void FluidModel::end_step(double t, double dt) {
   SEICHE_CHECK(dt == step_dt_, "end_step dt differs from begin_step dt");
   enforce_walls(t + dt);  // corrections may have moved particles
   compute_rates(t + dt);
+  account_ghost_work(dt, false);
   const long n = static_cast<long>(pos_.size());
   const double half = 0.5 * dt;
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
@@ -988,6 +1000,16 @@ void FluidModel::end_step(double t, double dt) {
   time_ = t + dt;
   if (params_.shepard_every > 0 && n_steps_ % params_.shepard_every == 0) shepard_filter();
   check_state(time_);
+}
+
+// The rates at t + dt kick the water over dt (half in this step, half in the
+// next), so their power counts for dt; a redone final pass replaces it.
+void FluidModel::account_ghost_work(double dt, bool redo) {
+  for (int c = 0; c < 2; ++c) {
+    if (redo) ghost_work_[c] -= ghost_work_step_[c];
+    ghost_work_step_[c] = dt * ghost_power_[c];
+    ghost_work_[c] += ghost_work_step_[c];
+  }
 }
 
 void FluidModel::step(double t, double dt) {

@@ -95,6 +95,33 @@ TEST(Runs, ExportWritesCsvAndVtkEqualToTheRun) {
   EXPECT_NE(said.find("plate.pvd: 3 snapshots"), std::string::npos) << said;
 }
 
+// The structure ghosts' work on the water (issue 17): while a rigid wall
+// starts moving from rest, what it does on the water through its loads
+// (work_pressure_structures) is what its ghost pairs give the water, kinetic
+// plus internal, within 3 % (docs/fluid.md, "The ghost boundary's energy").
+TEST(Runs, StructureGhostsPassTheWallsWorkToTheWater) {
+  const auto dir = scratch("ghost_work");
+  const auto out = dir / "out";
+  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/rigid_plate_oscillating.yaml --output '" + out.string() +
+                                "' --set fluid.dx=0.006 --set time.end=0.3 --set output.timeseries_interval=0 --set "
+                                "coupling.rigid_walls[0].motion.frequency=2.0 --set "
+                                "\"coupling.rigid_walls[0].motion.amplitude=[0.002,0]\" --quiet",
+                            dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string h5 = (out / "run.h5").string();
+  const auto structures = read_series(h5, "work_pressure_structures");
+  const auto kinetic = read_series(h5, "work_ghosts_kinetic_fluid");
+  const auto internal = read_series(h5, "work_ghosts_internal_fluid");
+  ASSERT_FALSE(structures.empty());
+  ASSERT_EQ(kinetic.size(), structures.size());
+  ASSERT_EQ(internal.size(), structures.size());
+  const double wall = -structures.back(), ghosts = kinetic.back() + internal.back();
+  std::printf("0.3 s: the wall's work on the water %.5e J/m, its ghosts' %.5e J/m (kinetic %.5e, internal %.5e)\n",
+              wall, ghosts, kinetic.back(), internal.back());
+  EXPECT_GT(wall, 1e-3);
+  EXPECT_NEAR(ghosts / wall, 1.0, 0.03);
+}
+
 // A figure measured on a free motion is not made up from a forced one
 // (issue 14): a dry plate under a sine table motion to the end has no free
 // period or damping ratio, and /meta says why.

@@ -241,6 +241,15 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   std::vector<int> block_wall_start_, block_wall_list_;
   std::vector<seiche::coupling::BarrierLoad> wall_loads_;
   std::vector<Vec2> wall_buffer_;  // per thread: 2 loads per wall
+  // The power the structure ghosts' pair forces put into the water (its
+  // kinetic and its internal energy) in the last force pass, per thread
+  // (padded to a cache line), and its integral over the steps: set beside
+  // the structures' work, it shows what the boundary itself takes.
+  std::vector<double> ghost_power_buffer_;
+  double ghost_power_[2] = {0.0, 0.0};
+  double ghost_work_[2] = {0.0, 0.0};
+  double ghost_work_step_[2] = {0.0, 0.0};
+  void account_ghost_work(double dt, bool redo);
 
   // Ghost boundary: each wall's face (a chain of edges between corners), each
   // barrier's (tank mirror copies keep their source's), the faces meeting
