@@ -45,20 +45,19 @@ def timeseries_interval(run):
 
 
 def uniform_grid(t, dt):
+    """t[0], t[0] + dt, ... up to t[-1]; a last point within rounding of t[-1] is t[-1]."""
     n = int(np.floor((t[-1] - t[0]) / dt + 1e-9)) + 1
-    return t[0] + dt * np.arange(n)
+    return np.minimum(t[0] + dt * np.arange(n), t[-1])
 
 
 def write_csv(run, dt, out_dir):
     t = run.time
     if len(t) < 2:
-        raise SystemExit(f"{run.path}: fewer than two time-series rows, nothing to interpolate")
+        raise RunFileError(f"{run.path}: fewer than two time-series rows, nothing to interpolate")
     if dt is None:
         dt = timeseries_interval(run) or float(np.median(np.diff(t)))
-    if not dt > 0.0:
-        raise SystemExit(f"--dt: {dt} must be positive")
     if (t[-1] - t[0]) / dt > 1e7:
-        raise SystemExit(f"--dt: {dt} s gives more than 1e7 rows over {t[-1] - t[0]:g} s")
+        raise RunFileError(f"--dt: {dt} s gives more than 1e7 rows over {t[-1] - t[0]:g} s")
     grid = uniform_grid(t, dt)
     names = sorted(run.series)
     columns = [grid]
@@ -117,8 +116,6 @@ def write_vtk(run, out_dir):
                 out.write(f'    <DataSet timestep="{time!r}" part="0" file={quoteattr(file)}/>\n')
             out.write("  </Collection>\n</VTKFile>\n")
         written.append(pvd)
-    if not written:
-        raise SystemExit(f"{run.path}: the run holds no snapshots (output.snapshot_interval: 0?)")
     return written
 
 
@@ -134,18 +131,22 @@ def main(argv=None):
         ap.error("give --csv, --vtk or both")
     if a.dt is not None and not a.csv:
         ap.error("--dt is an option of --csv")
+    if a.dt is not None and not (a.dt > 0.0 and np.isfinite(a.dt)):
+        ap.error(f"--dt: {a.dt} must be a positive number of seconds")
     try:
         run = Run(a.run)
-    except RunFileError as e:
+        if a.vtk and not run.snapshots:
+            raise RunFileError(f"{run.path}: the run holds no snapshots for --vtk (output.snapshot_interval: 0?)")
+        out_dir = a.output or os.path.dirname(os.path.abspath(run.path))
+        os.makedirs(out_dir, exist_ok=True)
+        written = []
+        if a.csv:
+            written += write_csv(run, a.dt, out_dir)
+        if a.vtk:
+            written += write_vtk(run, out_dir)
+    except RunFileError as e:  # bad input: nothing or only complete files written
         print(f"export.py: error: {e}", file=sys.stderr)
         return 2
-    out_dir = a.output or os.path.dirname(os.path.abspath(run.path))
-    os.makedirs(out_dir, exist_ok=True)
-    written = []
-    if a.csv:
-        written += write_csv(run, a.dt, out_dir)
-    if a.vtk:
-        written += write_vtk(run, out_dir)
     for path in written:
         print(path)
     return 0

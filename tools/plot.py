@@ -282,7 +282,7 @@ def main(argv=None):
         seen[r.label] = seen.get(r.label, 0) + 1
         if seen[r.label] > 1:
             r.label = f"{r.label} ({seen[r.label]})"
-    out_dir = args.output or os.path.dirname(os.path.abspath(args.runs[0]))
+    out_dir = args.output or os.path.dirname(os.path.abspath(runs[0].path))
     os.makedirs(out_dir, exist_ok=True)
 
     several = len(runs) > 1

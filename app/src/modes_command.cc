@@ -84,6 +84,7 @@ solid::ModesScene modes_scene(const Scene& s) {
       const auto& mo = cp.rigid_walls[i].motion;
       const bool sine_x = mo.type == coupling::RigidMotion::Type::sine && mo.amplitude.y() == 0.0;
       m.rigid_sine.emplace_back(sine_x ? mo.amplitude.x() : 0.0, sine_x ? mo.frequency : 0.0);
+      m.rigid_phase.push_back(sine_x ? mo.phase : 0.0);
     }
   }
   return m;
@@ -411,7 +412,8 @@ int run_modes(const ModesRequest& r) {
       const auto [amp, freq] = ms.rigid_sine[w];
       if (freq <= 0.0) continue;
       const solid::ReleaseResponse f = hm.rigid_sine_forced(static_cast<int>(hm.plates().size() + w), amp, freq,
-                                                            r.forced_end, r.forced_dt, r.sloshing_damping);
+                                                            ms.rigid_phase[w], r.forced_end, r.forced_dt,
+                                                            r.sloshing_damping);
       forced->time = f.time;
       forced->names.push_back("force_x_" + ms.rigid_names[w]);
       forced->value.push_back(f.value[0]);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <chrono>
 #include <cmath>
@@ -75,15 +76,18 @@ class Progress {
 // SIGINT and SIGTERM during a run: the first is noted and the time loop
 // stops after the step it is in, writes everything and exits 128 + signal;
 // a second one takes the system's default action (the process ends at once).
-volatile std::sig_atomic_t g_stop_signal = 0;
+// The handler blocks both signals while it runs, and the first is claimed
+// with one atomic exchange, so two signals on two threads cannot both count
+// as the first.
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
 extern "C" void note_stop_signal(int sig) {
-  if (g_stop_signal != 0) {
+  int none = 0;
+  if (!g_stop_signal.compare_exchange_strong(none, sig)) {
     std::signal(sig, SIG_DFL);
     std::raise(sig);
-    return;
   }
-  g_stop_signal = sig;
 }
 
 class StopSignals {
@@ -93,6 +97,8 @@ class StopSignals {
     struct sigaction sa {};
     sa.sa_handler = note_stop_signal;
     sigemptyset(&sa.sa_mask);
+    sigaddset(&sa.sa_mask, SIGINT);
+    sigaddset(&sa.sa_mask, SIGTERM);
     // A signal ignored on entry (SIGINT of a background job) stays ignored.
     sigaction(SIGINT, nullptr, &old_int_);
     sigaction(SIGTERM, nullptr, &old_term_);

@@ -718,8 +718,8 @@ ReleaseResponse HydroelasticModes::forced(double t_end, double dt, double sloshi
   return r;
 }
 
-ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, double amplitude, double frequency, double t_end,
-                                                     double dt, double sloshing_damping) const {
+ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, double amplitude, double frequency, double phase,
+                                                     double t_end, double dt, double sloshing_damping) const {
   const Impl& m = *impl_;
   SEICHE_CHECK(structure >= static_cast<int>(m.lin.size()) &&
                    structure < static_cast<int>(m.lin.size() + m.scene.rigid.size()),
@@ -732,20 +732,27 @@ ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, double ampli
   //   y_k'' + D_k y_k' + lambda_k y_k = -c_k w'',  c = Q^T M_qw,
   // and the water's force on the wall, -(M_wq q'' + M_ww w''), is
   //   F = sum_k c_k (lambda_k y_k + D_k y_k') + (sum_k c_k^2 - M_ww) w''.
-  // w = A sin(omega t) from rest: the velocity jumps to A omega at t = 0 (as
-  // the SPH wall's does), which starts each mode with y_k' = -c_k A omega;
-  // then w'' = -A omega^2 sin(omega t), linear between samples, and each
-  // mode is stepped exactly as in forced().
+  // w = A (sin(omega t + phi) - sin phi) from rest: the velocity jumps to
+  // A omega cos phi at t = 0 (as the SPH wall's does), which starts each mode
+  // with y_k' = -c_k A omega cos phi; then w'' = -A omega^2 sin(omega t + phi),
+  // linear between samples, and each mode is stepped exactly as in forced().
+  // The volume constraints (q = Z r) hold each body of water's volume with
+  // the structures at rest: a wall whose translation changes a body's volume
+  // (one that splits the tank) would need its own term there, so it is refused.
   Vec b = Vec::Zero(m.pf.n_dofs);
-  double net = 0.0, total = 0.0;
+  std::vector<double> net(m.n_comp, 0.0);
+  double total = 0.0;
   for (const WetPoint& wp : m.pf.wet)
     if (wp.solid == structure)
       for (const auto& [i, ni] : wp.phi) {
         b[i] += ni * wp.normal.x() * wp.jxw;
-        net += ni * wp.normal.x() * wp.jxw;
+        net[m.comp[i]] += ni * wp.normal.x() * wp.jxw;
         total += std::abs(ni * wp.normal.x() * wp.jxw);
       }
-  SEICHE_CHECK(std::abs(net) <= 1e-9 * total, "seiche modes: the rigid wall's translation changes the water's volume");
+  for (double n : net)
+    if (std::abs(n) > 1e-9 * total)
+      throw InputError("seiche modes --forced: the rigid wall's translation changes the volume of a body of water "
+                       "(it splits the tank); its force history from rest is not computed");
   const Dense phi = m.solver->solve(Dense(b));
   const Vec M_qw = m.rho * (m.B.transpose() * phi.col(0));
   const double M_ww = m.rho * b.dot(phi.col(0));
@@ -757,7 +764,7 @@ ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, double ampli
   ReleaseResponse r;
   for (int i = 0; i < n_t; ++i) {
     r.time.push_back(i * dt);
-    acc[i] = -amplitude * w * w * std::sin(w * i * dt);
+    acc[i] = -amplitude * w * w * std::sin(w * i * dt + phase);
   }
   r.names = {"force_x"};
   r.value.assign(1, std::vector<double>(n_t, 0.0));
@@ -771,7 +778,7 @@ ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, double ampli
     A(1, 2) = -c[k];
     A(2, 3) = 1.0;
     const Eigen::Matrix4d E = (A * dt).exp();
-    double y = 0.0, v = -c[k] * amplitude * w;
+    double y = 0.0, v = -c[k] * amplitude * w * std::cos(phase);
     F[0] += c[k] * D[k] * v;
     for (int i = 0; i + 1 < n_t; ++i) {
       const double slope = (acc[i + 1] - acc[i]) / dt;

@@ -366,32 +366,37 @@ ModesOptions one_mode() {
 
 }  // namespace
 
-// A rigid wall moved as A sin(omega t) from rest: once the modes it starts
-// (damped here at 1 %) have died out, its force history is the harmonic
-// force of rigid_translation_force(), in phase with the displacement.
+// A rigid wall moved as A (sin(omega t + phase) - sin phase) from rest: once
+// the modes it starts (damped here at 1 %) have died out, its force history
+// is the harmonic force of rigid_translation_force(), in phase with the
+// displacement, for either phase.
 TEST(Modes, RigidWallForcedHistorySettlesOnTheHarmonicForce) {
   const HydroelasticModes m(tank_with_rigid_plate(), one_mode());
   const double A = 0.002, dt = 1e-3;
-  for (const double f : {2.0, 5.0}) {
-    const double w = 2 * pi * f, t_end = 120.0;
-    const auto r = m.rigid_sine_forced(0, A, f, t_end, dt, 0.01);
-    ASSERT_EQ(r.names, std::vector<std::string>{"force_x"});
-    // Least squares of the last 10 cycles on sin and cos.
-    double ss = 0, sc = 0, cc = 0, fs = 0, fc = 0;
-    for (std::size_t i = 0; i < r.time.size(); ++i) {
-      if (r.time[i] < t_end - 10.0 / f) continue;
-      const double sn = std::sin(w * r.time[i]), cs = std::cos(w * r.time[i]), F = r.value[0][i];
-      ss += sn * sn, sc += sn * cs, cc += cs * cs, fs += F * sn, fc += F * cs;
+  for (const double f : {2.0, 5.0})
+    for (const double phase : {0.0, 0.5 * pi}) {  // A (sin(w t + phase) - sin phase)
+      const double w = 2 * pi * f, t_end = 120.0;
+      const auto r = m.rigid_sine_forced(0, A, f, phase, t_end, dt, 0.01);
+      ASSERT_EQ(r.names, std::vector<std::string>{"force_x"});
+      // Least squares of the last 10 cycles on sin and cos of the motion's phase.
+      double ss = 0, sc = 0, cc = 0, fs = 0, fc = 0;
+      for (std::size_t i = 0; i < r.time.size(); ++i) {
+        if (r.time[i] < t_end - 10.0 / f) continue;
+        const double sn = std::sin(w * r.time[i] + phase), cs = std::cos(w * r.time[i] + phase), F = r.value[0][i];
+        ss += sn * sn, sc += sn * cs, cc += cs * cs, fs += F * sn, fc += F * cs;
+      }
+      const double det = ss * cc - sc * sc, a = (fs * cc - fc * sc) / det, b = (fc * ss - fs * sc) / det;
+      const double steady = m.rigid_translation_force(0, f) * A;
+      std::printf("rigid wall at %g Hz, phase %.2f rad, from rest, last 10 of %g s: in phase %.5f N/m, quadrature "
+                  "%.5f N/m; harmonic %.5f N/m (%+.3f %%)\n", f, phase, t_end, a, b, steady, 100 * (a / steady - 1));
+      EXPECT_NEAR(a / steady, 1.0, 0.01) << f << " Hz, phase " << phase;
+      EXPECT_LT(std::abs(b), 0.05 * std::abs(a)) << f << " Hz, phase " << phase;
+      // At the start the water is at rest; with phase 0 the wall's
+      // acceleration is 0 too, so the force starts small.
+      if (phase == 0.0) {
+        EXPECT_LT(std::abs(r.value[0][0]), 0.5 * std::abs(steady)) << f << " Hz";
+      }
     }
-    const double det = ss * cc - sc * sc, a = (fs * cc - fc * sc) / det, b = (fc * ss - fs * sc) / det;
-    const double steady = m.rigid_translation_force(0, f) * A;
-    std::printf("rigid wall at %g Hz from rest, last 10 of %g s: in phase %.5f N/m, quadrature %.5f N/m; "
-                "harmonic %.5f N/m (%+.3f %%)\n", f, t_end, a, b, steady, 100 * (a / steady - 1));
-    EXPECT_NEAR(a / steady, 1.0, 0.01) << f << " Hz";
-    EXPECT_LT(std::abs(b), 0.05 * std::abs(a)) << f << " Hz";
-    // At the start the water is at rest: the force is the impulsive one only.
-    EXPECT_LT(std::abs(r.value[0][0]), 0.5 * std::abs(steady)) << f << " Hz";
-  }
 }
 
 // The force on a rigidly translating structure with the free surface tends,

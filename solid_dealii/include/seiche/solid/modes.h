@@ -39,6 +39,7 @@ struct ModesScene {
   std::vector<std::string> rigid_names;
   /// Each rigid wall's prescribed horizontal sine motion (amplitude m, frequency Hz; 0, 0 if none).
   std::vector<std::pair<double, double>> rigid_sine;
+  std::vector<double> rigid_phase;  ///< rad, of each rigid wall's sine (A (sin(w t + phi) - sin phi))
   std::vector<std::pair<std::string, double>> gauges;  ///< level gauges (name, x in m)
 };
 
@@ -149,15 +150,16 @@ class HydroelasticModes {
   /// tip and gauges are about the static state; `modal_amplitude` is empty.
   ReleaseResponse forced(double t_end, double dt, double sloshing_damping) const;
   /// The water's horizontal force (N/m, time series "force_x") on rigid wall
-  /// `structure` (numbered after the plates) moved as A sin(2 pi f t) along x
-  /// from t = 0, the water at rest and its surface flat before: the
-  /// wall's velocity jumps to A omega at t = 0, as an SPH run's does. Modal
+  /// `structure` (numbered after the plates) moved as A (sin(2 pi f t + phi)
+  /// - sin phi) along x from t = 0, the water at rest and its surface flat
+  /// before: the wall's velocity jumps to A omega cos phi at t = 0, as an SPH
+  /// run's does. Modal
   /// superposition over every mode, each integrated exactly (as forced());
   /// damping as in release(). The linear reference from rest for a rigid
   /// wall's load: near a sloshing mode the steady state of
   /// rigid_translation_force() is reached only after many cycles.
-  ReleaseResponse rigid_sine_forced(int structure, double amplitude, double frequency, double t_end, double dt,
-                                    double sloshing_damping) const;
+  ReleaseResponse rigid_sine_forced(int structure, double amplitude, double frequency, double phase, double t_end,
+                                    double dt, double sloshing_damping) const;
   /// Added mass (kg/m) of plate `plate` moving with the velocity field v(x)
   /// (per unit amplitude) on its wet faces, with phi = 0 on the still
   /// surface: rho * int phi dphi/dn ds.
