@@ -83,8 +83,8 @@ solid::ModesScene modes_scene(const Scene& s) {
       m.rigid_names.push_back(cp.rigid_walls[i].name);
       const auto& mo = cp.rigid_walls[i].motion;
       const bool sine_x = mo.type == coupling::RigidMotion::Type::sine && mo.amplitude.y() == 0.0;
-      m.rigid_sine.emplace_back(sine_x ? mo.amplitude.x() : 0.0, sine_x ? mo.frequency : 0.0);
-      m.rigid_phase.push_back(sine_x ? mo.phase : 0.0);
+      if (sine_x) m.rigid_sine.push_back({mo.amplitude.x(), mo.frequency, mo.phase});
+      else m.rigid_sine.emplace_back();
     }
   }
   return m;
@@ -384,7 +384,7 @@ int run_modes(const ModesRequest& r) {
   }
   std::cout << "(each mode scaled so that its largest tip or surface displacement is 1 mm)\n";
   for (std::size_t w = 0; w < ms.rigid.size(); ++w) {
-    const auto [amp, freq] = ms.rigid_sine[w];
+    const double amp = ms.rigid_sine[w].amplitude, freq = ms.rigid_sine[w].frequency;
     if (freq <= 0.0 || r.surface_potential_zero) continue;
     const double fx = hm.rigid_translation_force(static_cast<int>(hm.plates().size() + w), freq);
     const double fc = hm.rigid_translation_force(static_cast<int>(hm.plates().size() + w), freq, ms.sound_speed);
@@ -409,10 +409,10 @@ int run_modes(const ModesRequest& r) {
       *forced = hm.forced(r.forced_end, r.forced_dt, r.sloshing_damping);
     }
     for (std::size_t w = 0; w < ms.rigid.size(); ++w) {
-      const auto [amp, freq] = ms.rigid_sine[w];
+      const auto [amp, freq, phase] = ms.rigid_sine[w];
       if (freq <= 0.0) continue;
       const solid::ReleaseResponse f = hm.rigid_sine_forced(static_cast<int>(hm.plates().size() + w), amp, freq,
-                                                            ms.rigid_phase[w], r.forced_end, r.forced_dt,
+                                                            phase, r.forced_end, r.forced_dt,
                                                             r.sloshing_damping);
       forced->time = f.time;
       forced->names.push_back("force_x_" + ms.rigid_names[w]);

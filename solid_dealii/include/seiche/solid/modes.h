@@ -37,9 +37,13 @@ struct ModesScene {
   std::vector<std::pair<Vec2, Vec2>> water;       ///< water boxes (lo, hi), m; plates and walls are cut out
   std::vector<std::pair<Vec2, Vec2>> rigid;       ///< axis-aligned rigid walls (lo, hi), m, held fixed
   std::vector<std::string> rigid_names;
-  /// Each rigid wall's prescribed horizontal sine motion (amplitude m, frequency Hz; 0, 0 if none).
-  std::vector<std::pair<double, double>> rigid_sine;
-  std::vector<double> rigid_phase;  ///< rad, of each rigid wall's sine (A (sin(w t + phi) - sin phi))
+  /// A rigid wall's prescribed horizontal motion A (sin(2 pi f t + phi) - sin phi).
+  struct RigidSine {
+    double amplitude = 0.0;  ///< A, m (0 if the wall does not move so)
+    double frequency = 0.0;  ///< f, Hz (0 if the wall does not move so)
+    double phase = 0.0;      ///< phi, rad
+  };
+  std::vector<RigidSine> rigid_sine;  ///< one per rigid wall
   std::vector<std::pair<std::string, double>> gauges;  ///< level gauges (name, x in m)
 };
 
