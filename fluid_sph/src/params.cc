@@ -5,6 +5,7 @@
 
 #include "seiche/core/config.h"
 #include "seiche/core/limits.h"
+#include "seiche/core/model.h"
 #include "seiche/core/errors.h"
 #include "seiche/core/scene.h"
 #include "seiche/fluid/fluid_model.h"
@@ -18,11 +19,6 @@ std::string fmt(double v) {
   s.precision(6);
   s << v;
   return s.str();
-}
-
-bool valid_name(const std::string& s) {
-  if (s.empty()) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
 WaterBox read_box(const ConfigNode& node, const Tank& tank) {
@@ -162,7 +158,7 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
     if (!g->is_sequence()) g->fail("must be a list of {name: <text>, x: <m>}");
     for (const ConfigNode& e : g->elements()) {
       const std::string name = e.text("name");
-      if (!valid_name(name)) e.fail("name", "allowed: letters, digits and _");
+      if (!valid_series_name(name)) e.fail("name", "allowed: letters, digits and _");
       for (const NamedPoint& q : p.gauges)
         if (q.name == name) e.fail("name", "gauge name already used (left and right are the wall gauges)");
       p.gauges.push_back({name, Vec2(e.number("x", Range::closed(0.0, tank.length)), 0.0)});
@@ -172,7 +168,7 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
     if (!pr->is_sequence()) pr->fail("must be a list of {name: <text>, at: [x, y]}");
     for (const ConfigNode& e : pr->elements()) {
       const std::string name = e.text("name");
-      if (!valid_name(name)) e.fail("name", "allowed: letters, digits and _");
+      if (!valid_series_name(name)) e.fail("name", "allowed: letters, digits and _");
       for (const NamedPoint& q : p.probes)
         if (q.name == name) e.fail("name", "probe name already used");
       const Vec2 at = e.vec2("at");

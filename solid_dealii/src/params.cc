@@ -106,9 +106,7 @@ NewtonParams read_newton(const ConfigNode& n) {
 PlateParams read_plate(const ConfigNode& n, int index, const MaterialParams& mat) {
   PlateParams p;
   p.name = n.text("name", index == 0 ? std::string("plate") : "plate" + std::to_string(index + 1));
-  if (p.name.empty() || !std::all_of(p.name.begin(), p.name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-      }))
+  if (!valid_series_name(p.name))
     n.fail("name", "allowed: letters, digits and '_' (it becomes a time-series suffix)");
   p.thickness = n.number("thickness", Range::closed(1.0e-6, 1.0e3));  // 1 um to 1 km
   p.height = n.number("height", Range::closed(1.0e-6, 1.0e3));
@@ -181,6 +179,23 @@ PlateParams read_plate(const ConfigNode& n, int index, const MaterialParams& mat
     if (!p.static_start && (p.release_tip_load.squaredNorm() > 0 || p.release_tip_deflection != 0))
       in->fail("static", "a release from a tip load needs the static start (static: true)");
   }
+  if (auto mon = n.optional_child("monitors")) {
+    if (!mon->is_sequence()) mon->fail("must be a list of {name: <text>, at: [x, y]} (stress: true adds the von Mises stress)");
+    const double x0 = p.base_center.x() - 0.5 * p.thickness, y0 = p.base_center.y();
+    const double tol = 1e-9 * std::max(p.thickness, p.height);
+    for (const ConfigNode& e : mon->elements()) {
+      PlateMonitor m;
+      m.name = e.text("name");
+      if (!valid_series_name(m.name)) e.fail("name", "allowed: letters, digits and '_' (it becomes a time-series suffix)");
+      m.at = e.vec2("at");
+      const double x = m.at.x() - x0, y = m.at.y() - y0;
+      if (x < -tol || x > p.thickness + tol || y < -tol || y > p.height + tol)
+        e.fail("at", "point outside plate '" + p.name + "' ([" + fmt(x0) + ", " + fmt(x0 + p.thickness) + "] x [" +
+                         fmt(y0) + ", " + fmt(y0 + p.height) + "] m, its reference shape)");
+      m.stress = e.boolean("stress", false);
+      p.monitors.push_back(m);
+    }
+  }
   (void)mat;
   return p;
 }
@@ -205,11 +220,15 @@ SolidParams read_solid_params(const ConfigNode& s, const SceneCommon& common) {
   const ConfigNode plates = s.child("plates");
   const auto list = plates.elements();
   if (list.empty()) s.fail("plates", "at least one plate is required");
-  std::set<std::string> names;
+  std::set<std::string> names, monitor_names;
   for (int i = 0; i < static_cast<int>(list.size()); ++i) {
     const ConfigNode& n = list[i];
     PlateParams pl = read_plate(n, i, p.material);
     if (!names.insert(pl.name).second) n.fail("name", "plate name '" + pl.name + "' is used twice");
+    for (std::size_t k = 0; k < pl.monitors.size(); ++k)
+      if (!monitor_names.insert(pl.monitors[k].name).second)
+        n.child("monitors").elements()[k].fail("name", "monitor name '" + pl.monitors[k].name +
+                                                            "' is used twice (monitor names are unique across plates)");
     const double x0 = pl.base_center.x() - 0.5 * pl.thickness, x1 = x0 + pl.thickness;
     const double y0 = pl.base_center.y(), y1 = y0 + pl.height;
     const double tol = 1e-12 * std::max(common.tank.length, common.tank.height);

@@ -76,9 +76,9 @@ void PlateSystem::Impl::material_response(const double F[2][2], double S[3], dou
 }
 
 // F = I + sum_a u_a (x) grad_X N_a at Gauss point q of cell c.
-void PlateSystem::Impl::deformation_gradient(int c, int q, const double* ue, double F[2][2]) const {
-  const int nn = n_cell_nodes;
-  const double* dn = &qp_dn[2 * (c * n_qp + q) * nn];
+namespace {
+// F = I + sum_a u_a (x) grad N_a, from the nn nodes' gradients dn (x, y per node).
+void gradient_from(const double* dn, int nn, const double* ue, double F[2][2]) {
   F[0][0] = F[1][1] = 1.0;
   F[0][1] = F[1][0] = 0.0;
   for (int a = 0; a < nn; ++a)
@@ -86,6 +86,33 @@ void PlateSystem::Impl::deformation_gradient(int c, int q, const double* ue, dou
       F[i][0] += ue[2 * a + i] * dn[2 * a];
       F[i][1] += ue[2 * a + i] * dn[2 * a + 1];
     }
+}
+
+double von_mises(const std::array<double, 4>& s) {
+  return std::sqrt(0.5 * ((s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[3]) * (s[1] - s[3]) +
+                          (s[3] - s[0]) * (s[3] - s[0])) +
+                   3.0 * s[2] * s[2]);
+}
+}  // namespace
+
+void PlateSystem::Impl::deformation_gradient(int c, int q, const double* ue, double F[2][2]) const {
+  gradient_from(&qp_dn[2 * (c * n_qp + q) * n_cell_nodes], n_cell_nodes, ue, F);
+}
+
+void PlateSystem::Impl::cell_displacement(int c, const Vec& disp, double* ue) const {
+  for (int k = 0; k < n_cell_dofs; ++k) ue[k] = cell_eq[c * n_cell_dofs + k] >= 0 ? disp[cell_eq[c * n_cell_dofs + k]] : 0.0;
+}
+
+std::array<double, 4> PlateSystem::Impl::cauchy_stress(const double F[2][2]) const {
+  const double J = F[0][0] * F[1][1] - F[0][1] * F[1][0];
+  double S[3], s33 = 0.0;
+  material_response(F, S, nullptr, nullptr, &s33);
+  const double Sm[2][2] = {{S[0], S[2]}, {S[2], S[1]}};
+  double FS[2][2];
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) FS[i][j] = F[i][0] * Sm[0][j] + F[i][1] * Sm[1][j];
+  auto sij = [&](int i, int j) { return (FS[i][0] * F[j][0] + FS[i][1] * F[j][1]) / J; };
+  return {sij(0, 0), sij(1, 1), sij(0, 1), s33 / J};
 }
 
 // f_int,a = int B_a^T S dV and K_ab = int (B_a^T D B_b + (grad N_a . S grad N_b) I) dV,
@@ -102,7 +129,7 @@ void PlateSystem::Impl::assemble(const Vec& disp, Vec* f_int, bool tangent, doub
   double ue[18], fe[18], Ke[18 * 18], B[9][3][2], DB[3][2];
   for (int c = 0; c < n_cells; ++c) {
     const int* eq = &cell_eq[c * nd];
-    for (int k = 0; k < nd; ++k) ue[k] = eq[k] >= 0 ? disp[eq[k]] : 0.0;
+    cell_displacement(c, disp, ue);
     if (f_int) std::fill(fe, fe + nd, 0.0);
     if (tangent) std::fill(Ke, Ke + nd * nd, 0.0);
     for (int q = 0; q < n_qp; ++q) {
@@ -561,6 +588,21 @@ void PlateSystem::record(TimeSeriesSink& out) const {
   out.put("strain_energy_solid" + s, "J/m", strain_energy());
   out.put("gravity_energy_solid" + s, "J/m", gravity_energy());
   out.put("newton_iterations" + s, "1", m.last_iterations);
+  for (std::size_t k = 0; k < m.monitor_points.size(); ++k) {
+    const PlateMonitor& mon = m.plate.monitors[k];
+    const Impl::MonitorPoint& pt = m.monitor_points[k];
+    double ue[18];
+    m.cell_displacement(pt.cell, m.u, ue);
+    Vec2 d = Vec2::Zero();
+    for (int a = 0; a < m.n_cell_nodes; ++a) d += pt.n[a] * Vec2(ue[2 * a], ue[2 * a + 1]);
+    out.put("displacement_x_" + mon.name, "m", d.x());
+    out.put("displacement_y_" + mon.name, "m", d.y());
+    if (mon.stress) {
+      double F[2][2];
+      gradient_from(pt.dn.data(), m.n_cell_nodes, ue, F);
+      out.put("von_mises_stress_" + mon.name, "Pa", von_mises(m.cauchy_stress(F)));
+    }
+  }
 }
 
 std::vector<Snapshot> PlateSystem::snapshots() const {
@@ -588,33 +630,18 @@ std::vector<Snapshot> PlateSystem::snapshots() const {
   // zz the out-of-plane stress of plane strain, 0 in plane stress), so that
   // ParaView and meshio read it as a tensor.
   Field cauchy{"cauchy_stress", "Pa", 9, {}}, mises{"von_mises_stress", "Pa", 1, {}};
-  const int nd = m.n_cell_dofs;
   for (int c = 0; c < m.n_cells; ++c) {
     double ue[18];
-    for (int k = 0; k < nd; ++k) ue[k] = m.cell_eq[c * nd + k] >= 0 ? m.u[m.cell_eq[c * nd + k]] : 0.0;
-    double sig[4] = {0, 0, 0, 0};  // xx, yy, xy, zz
+    m.cell_displacement(c, m.u, ue);
+    std::array<double, 4> sig{0, 0, 0, 0};  // xx, yy, xy, zz
     for (int q = 0; q < m.n_qp; ++q) {
       double F[2][2];
       m.deformation_gradient(c, q, ue, F);
-      const double J = F[0][0] * F[1][1] - F[0][1] * F[1][0];
-      double S[3], s33 = 0.0;
-      m.material_response(F, S, nullptr, nullptr, &s33);
-      const double Sm[2][2] = {{S[0], S[2]}, {S[2], S[1]}};
-      double FS[2][2];
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) FS[i][j] = F[i][0] * Sm[0][j] + F[i][1] * Sm[1][j];
-      auto sij = [&](int i, int j) { return (FS[i][0] * F[j][0] + FS[i][1] * F[j][1]) / J; };
-      sig[0] += sij(0, 0) / m.n_qp;
-      sig[1] += sij(1, 1) / m.n_qp;
-      sig[2] += sij(0, 1) / m.n_qp;
-      sig[3] += s33 / J / m.n_qp;
+      const std::array<double, 4> sq = m.cauchy_stress(F);
+      for (int k = 0; k < 4; ++k) sig[k] += sq[k] / m.n_qp;
     }
     cauchy.data.insert(cauchy.data.end(), {sig[0], sig[2], 0.0, sig[2], sig[1], 0.0, 0.0, 0.0, sig[3]});
-    const double vm = std::sqrt(0.5 * ((sig[0] - sig[1]) * (sig[0] - sig[1]) +
-                                       (sig[1] - sig[3]) * (sig[1] - sig[3]) +
-                                       (sig[3] - sig[0]) * (sig[3] - sig[0])) +
-                                3.0 * sig[2] * sig[2]);
-    mises.data.push_back(vm);
+    mises.data.push_back(von_mises(sig));
   }
   s.cell_fields = {cauchy, mises};
   return {s};

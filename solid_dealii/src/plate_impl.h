@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,6 +72,14 @@ struct PlateSystem::Impl {
   std::vector<std::pair<int, double>> tip;
   Vec2 tip_ref{0, 0};
 
+  // --- monitors (plate.monitors): the cell holding each point, and there
+  // every cell node's shape value and real-coordinate gradient (x, y) ---
+  struct MonitorPoint {
+    int cell = -1;
+    std::vector<double> n, dn;
+  };
+  std::vector<MonitorPoint> monitor_points;
+
   // --- state (free dofs) ---
   Vec u, v, a;                  // accepted at t_accepted
   Vec u_trial, v_trial, a_trial;
@@ -93,6 +102,11 @@ struct PlateSystem::Impl {
   void material_response(const double F[2][2], double S[3], double D[3][3], double* psi,
                          double* s33) const;
   void deformation_gradient(int c, int q, const double* ue, double F[2][2]) const;
+  /// Cauchy stress sigma = F S F^T / J at a point of deformation gradient F:
+  /// {xx, yy, xy, zz} (zz the out-of-plane stress of plane strain, 0 in plane stress).
+  std::array<double, 4> cauchy_stress(const double F[2][2]) const;
+  /// The cell's displacement (free dofs of `disp`, 0 where clamped), per local dof.
+  void cell_displacement(int c, const Vec& disp, double* ue) const;
   /// Internal force (and tangent values into KT if `tangent`), strain energy if asked.
   void assemble(const Vec& disp, Vec* f_int, bool tangent, double time, double* energy) const;
   Vec external_force(double time) const;

@@ -14,6 +14,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -154,6 +155,30 @@ void PlateSystem::Impl::build_mesh() {
     ++c;
   }
   n_nodes = static_cast<int>(node_ref.size());
+
+  // Monitors: the cell around each point (the reference shape, so the cell
+  // and the shape values are found once), and there each cell node's shape
+  // value and gradient, as FEValues gives them at a one-point quadrature.
+  monitor_points.clear();
+  for (const PlateMonitor& mon : plate.monitors) {
+    const Point<2> p(std::clamp(mon.at.x(), x0, x0 + w), std::clamp(mon.at.y(), y0, y0 + h));
+    const auto found = GridTools::find_active_cell_around_point(MappingQ1<2>(), dof_handler, p);
+    const Quadrature<2> at(found.second);
+    FEValues<2> point_values(fe, at, update_values | update_gradients);
+    point_values.reinit(found.first);
+    MonitorPoint mp;
+    mp.cell = static_cast<int>(found.first->active_cell_index());
+    mp.n.resize(n_cell_nodes);
+    mp.dn.resize(2 * n_cell_nodes);
+    for (int b = 0; b < n_cell_nodes; ++b) {
+      const unsigned ix = fe.component_to_system_index(0, b);
+      mp.n[b] = point_values.shape_value(ix, 0);
+      const auto g = point_values.shape_grad(ix, 0);
+      mp.dn[2 * b] = g[0];
+      mp.dn[2 * b + 1] = g[1];
+    }
+    monitor_points.push_back(std::move(mp));
+  }
 
   // Snapshot points: the distinct corner nodes.
   node_to_vertex.assign(n_nodes, -1);

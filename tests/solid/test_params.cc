@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(
     Solid, SolidBadSection,
     ::testing::Values(
         BadCase{"UnknownKey", edit("      height: 0.08", "      height: 0.08\n      heigth: 0.08"), 
-                "<string>:10: solid.plates[0].heigth: unknown key 'heigth'; allowed here: base_center, clamped, degree, elements, height, initial, name, thickness, tip, tip_load, tractions"},
+                "<string>:10: solid.plates[0].heigth: unknown key 'heigth'; allowed here: base_center, clamped, degree, elements, height, initial, monitors, name, thickness, tip, tip_load, tractions"},
         BadCase{"ElementsOutOfRange", edit("[4, 40]", "[0, 40]"), 
                 "<string>:11: solid.plates[0].elements: value [0, 40]: element 0 out of range; allowed: numbers in [1, 1000]"},
         BadCase{"DegreeThree", edit("      elements: [4, 40]", "      elements: [4, 40]\n      degree: 3"), 
@@ -152,6 +152,13 @@ INSTANTIATE_TEST_SUITE_P(
                 "<string>:8: solid.plates[0].thickness: value thin: expected a number"},
         BadCase{"NoPlates", edit("  plates:\n    - name: plate\n      thickness: 0.003\n      height: 0.08\n      base_center: [0.15, 0.0]\n      elements: [4, 40]\n", "  plates: []\n"), 
                 "<string>:6: solid.plates: value []: at least one plate is required"},
+        BadCase{"MonitorOutsideThePlate", edit("      elements: [4, 40]", "      elements: [4, 40]\n      monitors: [{name: mid, at: [0.2, 0.04]}]"),
+                "<string>:12: solid.plates[0].monitors[0].at: value [0.2, 0.04]: point outside plate 'plate' ([0.1485, 0.1515] x [0, 0.08] m, its reference shape)"},
+        BadCase{"MonitorsNotAList", edit("      elements: [4, 40]", "      elements: [4, 40]\n      monitors: {name: mid, at: [0.15, 0.04]}"),
+                "<string>:12: solid.plates[0].monitors: must be a list of {name: <text>, at: [x, y]} (stress: true adds the von Mises stress)"},
+        BadCase{"MonitorNameUsedOnTwoPlates", edit("      elements: [4, 40]", "      elements: [4, 40]\n      monitors: [{name: mid, at: [0.15, 0.04]}]") +
+                    "    - name: second\n      thickness: 0.003\n      height: 0.05\n      base_center: [0.10, 0.0]\n      elements: [2, 20]\n      monitors: [{name: mid, at: [0.10, 0.02]}]\n",
+                "<string>:18: solid.plates[1].monitors[0].name: value mid: monitor name 'mid' is used twice (monitor names are unique across plates)"},
         BadCase{"BothReleaseKinds", edit("      elements: [4, 40]", "      elements: [4, 40]\n      initial: {release_tip_load: [0.01, 0], release_tip_deflection: 0.002}"), 
                 "<string>:12: solid.plates[0].initial.release_tip_deflection: value 0.002: give release_tip_load or release_tip_deflection, not both"}),
     [](const auto& info) { return std::string(info.param.label); });

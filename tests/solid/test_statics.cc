@@ -3,10 +3,29 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "plate_fixtures.h"
 
 using seiche::Vec2;
+
+namespace {
+// One recorded row, by name.
+struct RecordedRow : seiche::TimeSeriesSink {
+  std::map<std::string, double> values;
+  std::map<std::string, std::string> units;
+  void put(const std::string& name, const std::string& u, double value) override {
+    values[name] = value;
+    units[name] = u;
+  }
+  double at(const std::string& name) const {
+    const auto it = values.find(name);
+    EXPECT_NE(it, values.end()) << name;
+    return it == values.end() ? 0.0 : it->second;
+  }
+};
+}  // namespace
 
 using namespace seiche::solid;
 using namespace seiche::solid::testing;
@@ -49,6 +68,42 @@ TEST(SolidStatics, HorizontalCantileverTipIsItsFreeEnd) {
   plate.solve_static(0.0);
   EXPECT_NEAR(-plate.tip_displacement().y() / 1e-4, 6.903e-3, 0.01 * 6.903e-3);
   EXPECT_LT(std::abs(plate.tip_displacement().x()), 1e-3 * std::abs(plate.tip_displacement().y()));
+}
+
+// Monitors on a cantilever under a small tip line load P: along the
+// centreline the deflection is Euler-Bernoulli's P y^2 (3 L - y) / (6 E' I);
+// a monitor at the tip is the tip; a quarter of the thickness off the
+// centreline at mid-height the bending stress is sigma_yy = P (L - y) e / I,
+// and with sigma_xx = 0 and plane strain's sigma_zz = nu sigma_yy the von
+// Mises stress is |sigma_yy| sqrt(1 - nu + nu^2) (shear adds 0.1 %).
+TEST(SolidStatics, MonitorsFollowTheCantileversDeflectionAndStress) {
+  SolidParams s = paper_params(2, 40, 2);
+  PlateParams& pl = s.plates[0];
+  const double L = pl.height, t = pl.thickness, xc = pl.base_center.x();
+  const double fractions[3] = {0.25, 0.5, 0.75};
+  for (int k = 0; k < 3; ++k) pl.monitors.push_back({"y" + std::to_string(k), Vec2(xc, fractions[k] * L), false});
+  pl.monitors.push_back({"tip", Vec2(xc, L), false});
+  pl.monitors.push_back({"face", Vec2(xc + 0.25 * t, 0.5 * L), true});
+  const double P = 1e-4;
+  pl.tip_load = Vec2(P, 0.0);
+  PlateSystem plate(s, 0, common_with_gravity(0.0));
+  plate.solve_static(0.0);
+  RecordedRow row;
+  plate.record(row);
+  const double ei = bending_stiffness(s, t);
+  for (int k = 0; k < 3; ++k) {
+    const double y = fractions[k] * L;
+    const double w = P * y * y * (3.0 * L - y) / (6.0 * ei);
+    EXPECT_NEAR(row.at("displacement_x_y" + std::to_string(k)), w, 0.015 * w) << "y = " << y;
+  }
+  EXPECT_NEAR(row.at("displacement_x_tip"), plate.tip_displacement().x(), 1e-12 * plate.tip_displacement().x());
+  EXPECT_NEAR(row.at("displacement_y_tip"), plate.tip_displacement().y(), 1e-9 * plate.tip_displacement().x());
+  const double nu = s.material.poisson_ratio;
+  const double sigma = P * 0.5 * L * (0.25 * t) / (t * t * t / 12.0);
+  const double vm = sigma * std::sqrt(1.0 - nu + nu * nu);
+  EXPECT_NEAR(row.at("von_mises_stress_face"), vm, 0.02 * vm);
+  EXPECT_EQ(row.units.at("von_mises_stress_face"), "Pa");
+  EXPECT_EQ(row.values.count("von_mises_stress_tip"), 0u);
 }
 
 // Elastica: dead horizontal tip load P on a slender cantilever (L/t = 100),

@@ -3,6 +3,7 @@
 // stepping, output, progress) is written once, in app/.
 #pragma once
 
+#include <cctype>
 #include <iosfwd>
 #include <limits>
 #include <string>
@@ -18,6 +19,15 @@ namespace seiche {
 /// series use the same rule.
 inline std::string series_suffix(std::size_t index, const std::string& name) {
   return index == 0 ? std::string() : "_" + name;
+}
+
+/// A name that may become part of a time-series name (structures, gauges,
+/// probes, monitors): letters, digits and '_', not empty.
+inline bool valid_series_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
 }
 
 /// Receives one row of the time series. The same names, in the same order,

@@ -73,6 +73,16 @@ struct EdgeTraction {
   Vec2 traction{0.0, 0.0};  ///< Pa (N/m per m of reference edge length), dead load
 };
 
+/// A material point of a plate whose motion is recorded:
+/// `displacement_x_<name>`, `displacement_y_<name>` (m) and, if asked,
+/// `von_mises_stress_<name>` (Pa), interpolated with the element's shape
+/// functions at `at`, given in the reference (undeformed) configuration.
+struct PlateMonitor {
+  std::string name;
+  Vec2 at{0.0, 0.0};  ///< m, tank frame, reference configuration
+  bool stress = false;
+};
+
 struct PlateParams {
   std::string name = "plate";
   double thickness = 0.003;       ///< m (along x)
@@ -90,6 +100,7 @@ struct PlateParams {
   bool static_start = true;       ///< start from static equilibrium under the loads at t = 0
   Vec2 release_tip_load{0.0, 0.0};  ///< N/m, extra tip-edge load of the static start, removed at t = 0
   double release_tip_deflection = 0.0;  ///< m along x; if != 0, release_tip_load is found to give it
+  std::vector<PlateMonitor> monitors;
 };
 
 struct SolidParams {
