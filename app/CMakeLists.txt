@@ -9,3 +9,17 @@ add_executable(seiche src/main.cc)
 target_link_libraries(seiche PRIVATE seiche_app)
 # `seiche plot` finds tools/plot.py beside the build, or in this source tree.
 target_compile_definitions(seiche PRIVATE SEICHE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `cmake --install build --prefix P`: the executable in P/bin, and under
+# P/share/seiche the Python tools (with the importable seiche_results module),
+# the scenes and the data they read, in the source tree's relative layout.
+install(TARGETS seiche RUNTIME DESTINATION bin)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot.py ${PROJECT_SOURCE_DIR}/tools/export.py
+                 ${PROJECT_SOURCE_DIR}/tools/plot_modes.py
+        DESTINATION share/seiche/tools)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/seiche_results.py DESTINATION share/seiche/tools)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION share/seiche/configs)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION share/seiche/data)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/NOTICE
+              ${PROJECT_SOURCE_DIR}/CITATION.cff ${PROJECT_SOURCE_DIR}/CHANGELOG.md
+        DESTINATION share/seiche)

@@ -99,7 +99,7 @@ def main():
     a = ap.parse_args()
     times = [float(s) for s in a.times.split(",")]
     head = " | ".join(f"KE at {tt:g} s (J/m)" for tt in times)
-    print(f"| run | {head} | share within {a.near * 1000:g} mm | invaders per step |")
+    print(f"| run | {head} | share within +-{a.near * 1000:g} mm of x = {a.centre:g} m | invaders per step |")
     print("| --- |" + " ---: |" * (len(times) + 2))
     for r in a.runs:
         t_end, at, share, inv = summary(r, a.centre, a.near, times)

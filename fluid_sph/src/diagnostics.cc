@@ -155,6 +155,12 @@ std::vector<int> FluidModel::interacting_partners(std::size_t i) const {
   return out;
 }
 
+double FluidModel::kernel_volume_sum(std::size_t i) const {
+  double sum = 0.0;
+  for_each_partner(i, [&](int k, double, double, double r2) { sum += s_m_[k] / s_rho_[k] * kernel_.value(std::sqrt(r2)); });
+  return sum;
+}
+
 double FluidModel::bytes_per_particle() const {
   const std::size_t n = std::max<std::size_t>(1, pos_.size());
   std::size_t bytes = 0;
@@ -216,7 +222,7 @@ void FluidModel::describe(std::ostream& os) const {
      << std::setprecision(6)
      << "  mass                 " << total_mass() << " kg/m\n"
      << "  dx, h                " << params_.dx << " m, " << kernel_.h << " m (h/dx = " << params_.smoothing_ratio
-     << ")\n"
+     << ", " << (params_.kernel == KernelType::cubic_spline ? "cubic spline" : "Wendland C2") << ")\n"
      << "  c0                   " << eos_.c0 << " m/s" << (params_.sound_speed > 0.0 ? "" : " (auto: 10 sqrt(g H))")
      << ", B = " << eos_.stiffness() << " Pa, gamma = " << eos_.gamma << "\n"
      << "  viscosity            ";
@@ -282,6 +288,14 @@ void FluidModel::finish(MetaSink& meta, const std::vector<double>& time,
   meta.put("fluid_smoothing_length", kernel_.h, "m");
   meta.put("fluid_wall_reflections", static_cast<double>(n_reflections_), "1");
   if (params_.settle_time > 0.0) meta.put("fluid_settle_steps", static_cast<double>(n_settle_steps_), "1");
+  // The highest level at each gauge, and when.
+  for (const NamedPoint& g : params_.gauges)
+    for (const auto& [name, values] : series) {
+      if (name != "water_level_" + g.name || values.empty() || values.size() != time.size()) continue;
+      const auto top = std::max_element(values.begin(), values.end());
+      meta.put("largest_water_level_" + g.name, *top, "m");
+      meta.put("time_of_largest_water_level_" + g.name, time[static_cast<std::size_t>(top - values.begin())], "s");
+    }
   for (const auto& full : series) {
     if (full.first != "water_level_left" || full.second.size() < 8 || time.size() != full.second.size()) continue;
     // On the free motion only (after the table's last move), and only if it

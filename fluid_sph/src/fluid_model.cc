@@ -39,7 +39,7 @@ FluidModel::FluidModel(const FluidParams& params, const SceneCommon& common,
     : params_(params), tank_(common.tank), body_(common.body_force), dt_safety_(common.dt_safety),
       fixed_dt_(common.dt) {
   const double h = params_.smoothing_ratio * params_.dx;
-  kernel_ = CubicSpline2D(h);
+  kernel_ = Kernel2D(h, params_.kernel);
   const double c0 = resolved_sound_speed(params_, body_.gravity);
   eos_ = TaitEos(params_.density, c0, params_.gamma);
   n_threads_ = params_.threads > 0 ? params_.threads : omp_get_max_threads();
@@ -482,11 +482,12 @@ bool FluidModel::pair_allowed(double xi, double yi, int cell, int k) const {
 // rows, a particle's later partners lie in its own and the next band, so the
 // even bands run in parallel, then the odd ones, without two threads writing
 // the same particle. Within a band the sweep is row-major, as the packing.
-// kVisc: 0 = Monaghan artificial viscosity, 1 = laminar viscosity.
-template <bool kBarriers, int kVisc>
+// kVisc: 0 = Monaghan artificial viscosity, 1 = laminar viscosity; kKernel:
+// fluid.kernel (kernel.h).
+template <bool kBarriers, int kVisc, KernelType kKernel>
 void FluidModel::force_loop() {
   const long n = static_cast<long>(pos_.size());
-  const CubicSpline2D K = kernel_;
+  const Kernel2D K = kernel_;
   const double sup2 = K.support() * K.support();
   const double h = K.h;
   const double eta2 = params_.viscosity.eta2 * h * h;
@@ -595,16 +596,8 @@ void FluidModel::force_loop() {
                     if ((check || structure_image) && !pair_allowed(xi, yi, cell, k)) continue;
                   }
                   const double r = std::sqrt(r2);
-                  const double q = r * K.inv_h;
                   double w, fr;  // W and (dW/dr)/r
-                  if (q < 1.0) {
-                    w = K.sigma * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
-                    fr = K.sigma * K.inv_h * K.inv_h * (-2.0 + 1.5 * q);
-                  } else {
-                    const double s = 2.0 - q;
-                    w = K.sigma * s * s * s / 6.0;
-                    fr = -0.5 * K.sigma * K.inv_h * s * s / r;
-                  }
+                  K.template evaluate<kKernel>(r, w, fr);
                   const double mj = sm[k], rhoj = srho[k];
                   const double inv_rho_bar = 2.0 / (rhoi + rhoj);
                   const double dvx = vxi - svx[k], dvy = vyi - svy[k];
@@ -763,10 +756,12 @@ void FluidModel::compute_rates(double t) {
   const bool correct = params_.gradient_correction == FluidParams::GradientCorrection::kernel;
   if (correct && grad_L_.size() != pos_.size()) gather_gradient_correction();
   const bool laminar = params_.viscosity.model == ViscosityParams::Model::laminar;
-  if (any_barrier_) {
-    laminar ? force_loop<true, 1>() : force_loop<true, 0>();
+  if (params_.kernel == KernelType::wendland_c2) {
+    if (any_barrier_) laminar ? force_loop<true, 1, KernelType::wendland_c2>() : force_loop<true, 0, KernelType::wendland_c2>();
+    else laminar ? force_loop<false, 1, KernelType::wendland_c2>() : force_loop<false, 0, KernelType::wendland_c2>();
   } else {
-    laminar ? force_loop<false, 1>() : force_loop<false, 0>();
+    if (any_barrier_) laminar ? force_loop<true, 1, KernelType::cubic_spline>() : force_loop<true, 0, KernelType::cubic_spline>();
+    else laminar ? force_loop<false, 1, KernelType::cubic_spline>() : force_loop<false, 0, KernelType::cubic_spline>();
   }
   const Vec2 b = body_at(t);
   const long n = static_cast<long>(pos_.size());

@@ -41,7 +41,10 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
   const Tank& tank = common.tank;
   p.density = s.number("density", 1000.0, Range::closed(1.0, 1.0e5));
   p.dx = s.number("dx", 0.0015, Range::left_open(0.0, 0.25 * std::min(tank.length, tank.height)));
-  p.smoothing_ratio = s.number("smoothing_ratio", 1.33, Range::closed(1.0, 2.5));
+  p.kernel = s.choice("kernel", {"cubic_spline", "wendland_c2"}, "cubic_spline") == "cubic_spline"
+                 ? KernelType::cubic_spline
+                 : KernelType::wendland_c2;
+  p.smoothing_ratio = s.number("smoothing_ratio", default_smoothing_ratio(p.kernel), Range::closed(1.0, 2.5));
   if (!s.has("sound_speed")) {
     s.text("sound_speed", "auto");
   } else {

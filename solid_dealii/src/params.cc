@@ -180,7 +180,7 @@ PlateParams read_plate(const ConfigNode& n, int index, const MaterialParams& mat
       in->fail("static", "a release from a tip load needs the static start (static: true)");
   }
   if (auto mon = n.optional_child("monitors")) {
-    if (!mon->is_sequence()) mon->fail("must be a list of {name: <text>, at: [x, y]} (stress: true adds the von Mises stress)");
+    if (!mon->is_sequence()) n.fail("monitors", "must be a list of {name: <text>, at: [x, y]} (stress: true adds the von Mises stress)");
     const double x0 = p.base_center.x() - 0.5 * p.thickness, y0 = p.base_center.y();
     const double tol = 1e-9 * std::max(p.thickness, p.height);
     for (const ConfigNode& e : mon->elements()) {

@@ -676,6 +676,18 @@ void PlateSystem::finish(MetaSink& meta, const std::vector<double>& time,
                          const std::vector<std::pair<std::string, std::vector<double>>>& series) const {
   const Impl& m = *impl_;
   const std::string s = series_suffix(static_cast<std::size_t>(m.index), m.plate.name);
+  // The run's largest tip displacement across the plate (x for a tip on the
+  // top or bottom edge, y for one on a side edge), relative to the tank, and when.
+  const bool side_tip = m.plate.tip_edge == PlateEdge::left || m.plate.tip_edge == PlateEdge::right;
+  const std::string across = std::string("tip_displacement_") + (side_tip ? "y" : "x");
+  for (const auto& [name, values] : series) {
+    if (name != across + s || values.empty() || time.size() != values.size()) continue;
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < values.size(); ++i)
+      if (std::abs(values[i]) > std::abs(values[k])) k = i;
+    meta.put("largest_" + across + s, values[k], "m");
+    meta.put("time_of_largest_" + across + s, time[k], "s");
+  }
   for (const auto& [name, values] : series) {
     if (name != "tip_displacement_x" + s) continue;
     // A tip on a side edge (a beam clamped at its end) moves along y: its x

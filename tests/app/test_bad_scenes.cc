@@ -74,7 +74,7 @@ INSTANTIATE_TEST_SUITE_P(
              "output, solid, tank, time"},
         Case{"unknown_nested_key", replace(kBase, "      height: 0.08\n", "      height: 0.08\n      hieght: 0.1\n"),
              "", "scene.yaml:11: solid.plates[0].hieght: unknown key 'hieght'; allowed here: base_center, clamped, "
-                 "degree, elements, height, initial, name, thickness, tip, tip_load, tractions"},
+                 "degree, elements, height, initial, monitors, name, thickness, tip, tip_load, tractions"},
         Case{"missing_name", replace(kBase, "name: bad_scene_base\n", ""), "",
              "scene.yaml:1: <root>: missing required key 'name' (a text)"},
         Case{"negative_end", replace(kBase, "end: 0.01", "end: -1"), "",

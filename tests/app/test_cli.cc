@@ -19,6 +19,34 @@ TEST(Cli, HelpAndVersionExitZero) {
   EXPECT_NE(r.out.find("deal.II 9."), std::string::npos) << r.out;
 }
 
+// The version `seiche --version` prints is the one CITATION.cff and the
+// changelog's latest version heading give.
+TEST(Cli, VersionMatchesCitationAndChangelog) {
+  const auto dir = scratch("version");
+  const auto r = run_seiche("--version", dir);
+  ASSERT_EQ(r.code, 0);
+  const std::string version = r.out.substr(7, r.out.find(' ', 7) - 7);  // "seiche X.Y.Z (git ..."
+  const std::string cff = slurp(SEICHE_SOURCE_DIR "/CITATION.cff");
+  EXPECT_NE(cff.find("\nversion: " + version + "\n"), std::string::npos) << version;
+  const std::string log = slurp(SEICHE_SOURCE_DIR "/CHANGELOG.md");
+  const auto heading = log.find("\n## Version ");
+  ASSERT_NE(heading, std::string::npos);
+  EXPECT_EQ(log.substr(heading + 12, version.size() + 1), version + " ") << version;
+}
+
+// The end of a run prints what the user ran for: here the dry plate's
+// largest tip swing, its 2 mm release at t = 0.
+TEST(Cli, RunEndsWithTheLargestTipDisplacementAndWhen) {
+  const auto dir = scratch("summary");
+  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --set time.end=0.3 --output '" +
+                                (dir / "run").string() + "'",
+                            dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string all = r.out + r.err;
+  EXPECT_NE(all.find("largest_tip_displacement_x = 0.002 m"), std::string::npos) << all;
+  EXPECT_NE(all.find("time_of_largest_tip_displacement_x = 0 s"), std::string::npos) << all;
+}
+
 // Each command has its own help page, the same text `seiche --help` lists.
 TEST(Cli, EachCommandHasItsOwnHelp) {
   const auto dir = scratch("command_help");

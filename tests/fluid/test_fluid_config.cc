@@ -31,6 +31,7 @@ TEST(FluidConfig, DefaultsOfThePaper) {
   root.check_no_unknown_keys();
   EXPECT_EQ(p.density, 1000.0);
   EXPECT_EQ(p.smoothing_ratio, 1.33);
+  EXPECT_EQ(p.kernel, KernelType::cubic_spline);
   EXPECT_EQ(p.sound_speed, 0.0);  // auto
   EXPECT_EQ(p.viscosity.alpha, 1.0);
   EXPECT_EQ(p.viscosity.beta, 0.2);
@@ -41,6 +42,18 @@ TEST(FluidConfig, DefaultsOfThePaper) {
   EXPECT_EQ(p.water[0].hi, Vec2(0.30, 0.1));
   ASSERT_EQ(p.gauges.size(), 2u);
   EXPECT_EQ(p.gauges[1].point.x(), 0.30);
+}
+
+// Wendland C2's default h / dx is its own, 1.5; a given one is kept.
+TEST(FluidConfig, WendlandKernelHasItsOwnSmoothingRatio) {
+  const ConfigNode root =
+      ConfigNode::load_string("fluid:\n  dx: 0.005\n  kernel: wendland_c2\n  water: {depth: 0.1}\n", {}, "scene.yaml");
+  const FluidParams p = read_fluid_params(root.child("fluid"), ftest::paper_common());
+  EXPECT_EQ(p.kernel, KernelType::wendland_c2);
+  EXPECT_EQ(p.smoothing_ratio, 1.5);
+  const ConfigNode given = ConfigNode::load_string(
+      "fluid:\n  dx: 0.005\n  kernel: wendland_c2\n  smoothing_ratio: 1.7\n  water: {depth: 0.1}\n", {}, "scene.yaml");
+  EXPECT_EQ(read_fluid_params(given.child("fluid"), ftest::paper_common()).smoothing_ratio, 1.7);
 }
 
 TEST(FluidConfig, FullSection) {
@@ -98,6 +111,9 @@ TEST(FluidConfig, RejectsBadSections) {
   EXPECT_NE(grad.find("fluid.gradient_correction: value yes"), std::string::npos) << grad;
   const std::string surf = error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  free_surface: clamp\n");
   EXPECT_NE(surf.find("fluid.free_surface: value clamp"), std::string::npos) << surf;
+  const std::string kernel = error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  kernel: gaussian\n");
+  EXPECT_NE(kernel.find("fluid.kernel: value gaussian: not allowed; allowed: cubic_spline, wendland_c2"), std::string::npos)
+      << kernel;
   const std::string shift = error_of("fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  shifting: yes\n");
   EXPECT_NE(shift.find("fluid.shifting: value yes"), std::string::npos) << shift;
   const std::string settle = error_of(

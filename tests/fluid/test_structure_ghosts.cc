@@ -3,7 +3,10 @@
 // the mirror images it replaced for comparison.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <vector>
 
 #include "fluid_test_util.h"
@@ -100,4 +103,54 @@ TEST(FluidGhosts, QuietNextToConvexCorners) {
               ghost, mirror);
   EXPECT_LT(ghost, 0.3 * 9.81);
   EXPECT_LT(ghost, 0.05 * mirror);
+}
+
+// The kernel of a particle beside the paper's plate is as full as in the
+// open water, at the plate's top corners too: with the lattice jittered by
+// up to 0.3 dx, the sum of V W over what each particle sees (itself, the
+// water, the ghosts) averages 1 within 3 % near the corners, beside the
+// faces and far away, and near the corners it stays inside the far water's
+// range. Measured at dx = 3 mm: near the corners 1.023 [0.889, 1.153],
+// beside the faces 1.024 [0.810, 1.203], far 1.020 [0.808, 1.233].
+TEST(FluidGhosts, KernelIsFullBesideAPlatesCorners) {
+  FluidParams p = ftest::paper_tank(0.003);
+  const auto plate = rectangle(0.1485, 0.0, 0.003, 0.08);
+  FluidModel m(p, ftest::paper_common(), {plate});
+  m.set_barriers(outline_barriers(plate));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.0009, 0.0009);
+  m.begin_step(0.0, 1e-9);
+  for (std::size_t i = 0; i < m.n_particles(); ++i) {
+    Vec2 d(jitter(rng), jitter(rng));
+    const Vec2 y = m.positions()[i] + d;
+    const bool into_plate = y.x() > 0.1485 - 1e-4 && y.x() < 0.1515 + 1e-4 && y.y() < 0.08 + 1e-4;
+    const bool out_of_tank = y.y() < 1e-4 || y.x() < 1e-4 || y.x() > 0.3 - 1e-4;
+    if (into_plate || out_of_tank) d = Vec2::Zero();
+    m.correct(i, d, Vec2::Zero());
+  }
+  m.end_step(0.0, 1e-9);
+  // 0: within 6 mm of a top corner; 1: within 6 mm of a face, below 74 mm; 2: 30 mm or more away.
+  double lo[3] = {9, 9, 9}, hi[3] = {0, 0, 0}, sum[3] = {0, 0, 0};
+  int n[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < m.n_particles(); ++i) {
+    const Vec2& x = m.positions()[i];
+    if (x.y() > 0.092 || x.y() < 0.01 || x.x() < 0.01 || x.x() > 0.29) continue;
+    const double corner = std::min((x - Vec2(0.1485, 0.08)).norm(), (x - Vec2(0.1515, 0.08)).norm());
+    const double face = std::min(std::abs(x.x() - 0.1485), std::abs(x.x() - 0.1515));
+    const int b = corner < 0.006 ? 0 : (face < 0.006 && x.y() < 0.074) ? 1 : (std::abs(x.x() - 0.15) > 0.03 ? 2 : -1);
+    if (b < 0) continue;
+    const double v = m.kernel_volume_sum(i);
+    lo[b] = std::min(lo[b], v);
+    hi[b] = std::max(hi[b], v);
+    sum[b] += v;
+    ++n[b];
+  }
+  const char* name[3] = {"near the top corners", "beside the faces", "far"};
+  for (int b = 0; b < 3; ++b) {
+    std::printf("%s: %d particles, sum V W mean %.3f [%.3f, %.3f]\n", name[b], n[b], sum[b] / n[b], lo[b], hi[b]);
+    ASSERT_GT(n[b], 10) << name[b];
+    EXPECT_NEAR(sum[b] / n[b], 1.0, 0.03) << name[b];
+  }
+  EXPECT_GE(lo[0], lo[2]);
+  EXPECT_LE(hi[0], hi[2]);
 }

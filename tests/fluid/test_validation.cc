@@ -260,18 +260,30 @@ TEST(FluidValidation, FreeSloshingLowDissipation) {
 // kinetic energy reaches 3e-3 J/m near 0.8 s (9 times the release energy
 // of the paper's plate at 2 mm). With the shifting it stays below 1e-5
 // J/m for 1.5 s (measured 4.7e-6); docs/fluid.md, "Particle shifting".
+namespace {
+// The low-dissipation water at rest of rung 6 (alpha = 0.02, beta = 0, no
+// XSPH, delta-SPH 0.1) run for t_end; returns its largest kinetic energy (J/m).
+double run_low_dissipation_at_rest(FluidModel& m, double t_end) {
+  ftest::SeriesRecorder rec;
+  ftest::run(m, t_end, rec, 0.01);
+  double e = 0.0;
+  for (double k : rec.data.at("kinetic_energy_per_mass_fluid")) e = std::max(e, k * m.total_mass());
+  return e;
+}
+
+FluidParams low_dissipation(FluidParams p) {
+  p.viscosity.alpha = 0.02;
+  p.viscosity.beta = 0.0;
+  p.xsph = 0.0;
+  p.delta = 0.1;
+  return p;
+}
+}  // namespace
+
 TEST(FluidValidation, ShiftingKeepsALowDissipationWaterAtRest) {
   auto largest_kinetic = [](FluidParams p) {
-    p.viscosity.alpha = 0.02;
-    p.viscosity.beta = 0.0;
-    p.xsph = 0.0;
-    p.delta = 0.1;
-    FluidModel m(p, ftest::paper_common());
-    ftest::SeriesRecorder rec;
-    ftest::run(m, 1.5, rec, 0.01);
-    double e = 0.0;
-    for (double k : rec.data.at("kinetic_energy_per_mass_fluid")) e = std::max(e, k * m.total_mass());
-    return e;
+    FluidModel m(low_dissipation(p), ftest::paper_common());
+    return run_low_dissipation_at_rest(m, 1.5);
   };
   FluidParams p = ftest::paper_tank(0.003);
   const double plain = largest_kinetic(p);
@@ -281,6 +293,39 @@ TEST(FluidValidation, ShiftingKeepsALowDissipationWaterAtRest) {
               "shifting, %.2e J/m with\n", plain, shifted);
   EXPECT_GT(plain, 100.0 * shifted);  // the collapse the shifting prevents
   EXPECT_LT(shifted, 1e-5);
+}
+
+// The same low-dissipation water at rest without shifting, after 1 s: with
+// the cubic spline it has left its lattice for pairs of particles (the
+// median distance to the nearest neighbour falls from 0.99 dx to 0.46 dx),
+// with Wendland C2 at h = 1.5 dx it keeps its spacing (1.00 dx).
+TEST(FluidValidation, WendlandKernelKeepsALowDissipationWaterOffPairs) {
+  auto median_nearest = [](FluidParams p, double* kinetic) {
+    FluidModel m(low_dissipation(p), ftest::paper_common());
+    *kinetic = run_low_dissipation_at_rest(m, 1.0);
+    const auto& x = m.positions();
+    std::vector<double> nearest(x.size(), 1e300);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (std::size_t j = i + 1; j < x.size(); ++j) {
+        const double d = (x[i] - x[j]).squaredNorm();
+        nearest[i] = std::min(nearest[i], d);
+        nearest[j] = std::min(nearest[j], d);
+      }
+    std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
+    return std::sqrt(nearest[nearest.size() / 2]) / p.dx;
+  };
+  FluidParams p = ftest::paper_tank(0.003);
+  double e_cubic = 0.0, e_wendland = 0.0;
+  const double cubic = median_nearest(p, &e_cubic);
+  p.kernel = KernelType::wendland_c2;
+  p.smoothing_ratio = 1.5;
+  const double wendland = median_nearest(p, &e_wendland);
+  std::printf("still water, alpha = 0.02, delta = 0.1, dx = 3 mm, 1 s: median nearest neighbour %.3f dx (cubic spline, "
+              "h = 1.33 dx), %.3f dx (Wendland C2, h = 1.5 dx); largest kinetic energy %.2e / %.2e J/m\n",
+              cubic, wendland, e_cubic, e_wendland);
+  EXPECT_LT(cubic, 0.6);
+  EXPECT_GT(wendland, 0.9);
+  EXPECT_LT(e_wendland, 1e-5);
 }
 
 // Hard case: resonant sine forcing (1.425 Hz, 1.5 m/s^2) for 10 s: breaking

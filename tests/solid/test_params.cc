@@ -155,7 +155,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"MonitorOutsideThePlate", edit("      elements: [4, 40]", "      elements: [4, 40]\n      monitors: [{name: mid, at: [0.2, 0.04]}]"),
                 "<string>:12: solid.plates[0].monitors[0].at: value [0.2, 0.04]: point outside plate 'plate' ([0.1485, 0.1515] x [0, 0.08] m, its reference shape)"},
         BadCase{"MonitorsNotAList", edit("      elements: [4, 40]", "      elements: [4, 40]\n      monitors: {name: mid, at: [0.15, 0.04]}"),
-                "<string>:12: solid.plates[0].monitors: must be a list of {name: <text>, at: [x, y]} (stress: true adds the von Mises stress)"},
+                "<string>:12: solid.plates[0].monitors: value {name: mid, at: [0.15, 0.04]}: must be a list of {name: <text>, at: [x, y]} (stress: true adds the von Mises stress)"},
         BadCase{"MonitorNameUsedOnTwoPlates", edit("      elements: [4, 40]", "      elements: [4, 40]\n      monitors: [{name: mid, at: [0.15, 0.04]}]") +
                     "    - name: second\n      thickness: 0.003\n      height: 0.05\n      base_center: [0.10, 0.0]\n      elements: [2, 20]\n      monitors: [{name: mid, at: [0.10, 0.02]}]\n",
                 "<string>:18: solid.plates[1].monitors[0].name: value mid: monitor name 'mid' is used twice (monitor names are unique across plates)"},

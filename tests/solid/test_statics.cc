@@ -75,7 +75,7 @@ TEST(SolidStatics, HorizontalCantileverTipIsItsFreeEnd) {
 // a monitor at the tip is the tip; a quarter of the thickness off the
 // centreline at mid-height the bending stress is sigma_yy = P (L - y) e / I,
 // and with sigma_xx = 0 and plane strain's sigma_zz = nu sigma_yy the von
-// Mises stress is |sigma_yy| sqrt(1 - nu + nu^2) (shear adds 0.1 %).
+// Mises stress is |sigma_yy| sqrt(1 - nu + nu^2) (shear adds 0.15 %).
 TEST(SolidStatics, MonitorsFollowTheCantileversDeflectionAndStress) {
   SolidParams s = paper_params(2, 40, 2);
   PlateParams& pl = s.plates[0];
@@ -83,6 +83,10 @@ TEST(SolidStatics, MonitorsFollowTheCantileversDeflectionAndStress) {
   const double fractions[3] = {0.25, 0.5, 0.75};
   for (int k = 0; k < 3; ++k) pl.monitors.push_back({"y" + std::to_string(k), Vec2(xc, fractions[k] * L), false});
   pl.monitors.push_back({"tip", Vec2(xc, L), false});
+  // Inside a cell, off every node (the 2 x 40 Q2 mesh has nodes every 0.75 mm
+  // across and 1 mm along): the shape functions interpolate there.
+  const double y_off = 0.3 * L + 0.0007;
+  pl.monitors.push_back({"off", Vec2(xc + 0.1 * t, y_off), false});
   pl.monitors.push_back({"face", Vec2(xc + 0.25 * t, 0.5 * L), true});
   const double P = 1e-4;
   pl.tip_load = Vec2(P, 0.0);
@@ -96,6 +100,8 @@ TEST(SolidStatics, MonitorsFollowTheCantileversDeflectionAndStress) {
     const double w = P * y * y * (3.0 * L - y) / (6.0 * ei);
     EXPECT_NEAR(row.at("displacement_x_y" + std::to_string(k)), w, 0.015 * w) << "y = " << y;
   }
+  const double w_off = P * y_off * y_off * (3.0 * L - y_off) / (6.0 * ei);
+  EXPECT_NEAR(row.at("displacement_x_off"), w_off, 0.015 * w_off);
   EXPECT_NEAR(row.at("displacement_x_tip"), plate.tip_displacement().x(), 1e-12 * plate.tip_displacement().x());
   EXPECT_NEAR(row.at("displacement_y_tip"), plate.tip_displacement().y(), 1e-9 * plate.tip_displacement().x());
   const double nu = s.material.poisson_ratio;

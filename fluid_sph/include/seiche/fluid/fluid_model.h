@@ -4,7 +4,7 @@
 //   momentum    d v_i/dt   = - sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij
 //                            + b(t) + f_ext,i / m_i                 [or laminar viscosity]
 //   XSPH        d r_i/dt   = v_i + eps sum_j (m_j / rho_bar_ij) (v_j - v_i) W_ij
-//   Tait EOS, cubic spline kernel (support 2h), Monaghan artificial viscosity,
+//   Tait EOS, cubic spline or Wendland C2 kernel (support 2h), Monaghan artificial viscosity,
 //   kick-drift-kick leap-frog, free-slip tank walls by mirror particles.
 // The tank is the frame: b(t) = g - a_table(t) e_x (docs/physics.md section 1).
 //
@@ -81,7 +81,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
 
   // --- state and diagnostics ---
   const FluidParams& params() const { return params_; }
-  const CubicSpline2D& kernel() const { return kernel_; }
+  const Kernel2D& kernel() const { return kernel_; }
   const TaitEos& eos() const { return eos_; }
   double h() const { return kernel_.h; }
   double c0() const { return eos_.c0; }
@@ -122,6 +122,10 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   /// Interacting partners of particle i (real indices; ghosts map to their source,
   /// barred pairs left out) at the current positions; for tests.
   std::vector<int> interacting_partners(std::size_t i) const;
+  /// sum V_k W_ik over what particle i interacts with at the last neighbour
+  /// search (itself, particles, images and ghosts): 1 where its kernel is
+  /// full. For tests and diagnostics.
+  double kernel_volume_sum(std::size_t i) const;
 
  private:
   void generate_particles(const std::vector<std::vector<Vec2>>& structures);
@@ -129,7 +133,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
                 double g);
   void compute_rates(double t);  // neighbour search + force pass at pos_, vel_, rho_eval_
   void build_neighbour_data(const std::vector<double>& rho_for_pressure, double t);
-  template <bool kBarriers, int kVisc>
+  template <bool kBarriers, int kVisc, KernelType kKernel>
   void force_loop();
   void shepard_filter();
   /// L_i of every real particle (fluid.gradient_correction: kernel): from a
@@ -186,7 +190,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   FluidParams params_;
   Tank tank_;
   BodyForce body_;
-  CubicSpline2D kernel_;
+  Kernel2D kernel_;
   TaitEos eos_;
   int n_threads_ = 1;
   double time_ = 0.0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "seiche/core/types.h"
+#include "seiche/fluid/kernel.h"
 
 namespace seiche {
 class ConfigNode;
@@ -41,7 +42,8 @@ struct NamedPoint {
 struct FluidParams {
   double density = 1000.0;        ///< rho0 (kg/m^3)
   double dx = 0.0015;             ///< initial particle spacing (m)
-  double smoothing_ratio = 1.33;  ///< h / dx (1)
+  KernelType kernel = KernelType::cubic_spline;  ///< the smoothing kernel (kernel.h); the paper's cubic spline
+  double smoothing_ratio = default_smoothing_ratio(KernelType::cubic_spline);  ///< h / dx (1)
   double sound_speed = 0.0;       ///< c0 (m/s); 0 = auto: 10 sqrt(|g| H_max)
   double sound_speed_factor = 10.0;  ///< factor of the auto rule (1)
   double gamma = 7.0;             ///< Tait exponent (1)
