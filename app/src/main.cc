@@ -32,7 +32,7 @@ const Command kCommands[] = {
      "      run writes to is always refused. Ctrl-C (SIGINT) or SIGTERM ends the step,\n"
      "      writes everything with status 'interrupted' and exits 130 or 143; a second\n"
      "      signal ends it at once. run.h5 can be read while the run goes (up to its\n"
-     "      last flush, every output.flush_interval_s)\n"},
+     "      last flush, every output.flush_interval)\n"},
     {"check",
      "  seiche check SCENE.yaml [--set key.path=value ...]\n"
      "      validate the scene and print it as resolved, with derived numbers\n"},

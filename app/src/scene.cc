@@ -1,5 +1,6 @@
 #include "scene.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "seiche/core/errors.h"
@@ -37,7 +38,17 @@ OutputSettings read_output(const ConfigNode& root, double t_end) {
   if (auto out = root.optional_child("output")) {
     o.timeseries_interval = out->number("timeseries_interval", 0.0, Range::closed(0.0, t_end));
     o.snapshot_interval = out->number("snapshot_interval", 0.05, Range::non_negative());
-    o.flush_interval_s = out->number("flush_interval_s", 5.0, Range::positive());
+    // `flush_interval_s` is the key's old name (configs/README.md, "Units"):
+    // read, with a warning, until version 0.2.
+    if (out->has("flush_interval_s")) {
+      if (out->has("flush_interval"))
+        out->fail("flush_interval_s", "give flush_interval only (flush_interval_s is its old name)");
+      o.flush_interval_s = out->number("flush_interval_s", Range::positive());
+      std::fprintf(stderr, "seiche: warning: output.flush_interval_s is now output.flush_interval; the old name is "
+                           "read until version 0.2\n");
+    } else {
+      o.flush_interval_s = out->number("flush_interval", 5.0, Range::positive());
+    }
   }
   return o;
 }

@@ -47,6 +47,20 @@ TEST(Cli, RunEndsWithTheLargestTipDisplacementAndWhen) {
   EXPECT_NE(all.find("time_of_largest_tip_displacement_x = 0 s"), std::string::npos) << all;
 }
 
+// A key's old name is read with a warning that names the new one; both at
+// once are an input error.
+TEST(Cli, OldKeyNameIsReadWithAWarning) {
+  const auto dir = scratch("old_key");
+  auto r = run_seiche("check " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --set output.flush_interval_s=1", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: output.flush_interval_s is now output.flush_interval"), std::string::npos) << r.err;
+  r = run_seiche("check " SEICHE_SOURCE_DIR
+                 "/configs/dry_vibration.yaml --set output.flush_interval_s=1 --set output.flush_interval=2",
+                 dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("output.flush_interval_s: value 1: give flush_interval only"), std::string::npos) << r.err;
+}
+
 // Each command has its own help page, the same text `seiche --help` lists.
 TEST(Cli, EachCommandHasItsOwnHelp) {
   const auto dir = scratch("command_help");

@@ -199,7 +199,7 @@ pid_t spawn_seiche(const std::vector<std::string>& args, const std::filesystem::
 // A dry run of 1000 s into `out`, flushed every 0.1 s, to be stopped by a signal.
 pid_t spawn_long_dry_run(const std::filesystem::path& out, const std::filesystem::path& dir) {
   return spawn_seiche({"run", SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml", "--output", out.string(), "--set",
-                       "time.end=1000", "--set", "output.flush_interval_s=0.1"},
+                       "time.end=1000", "--set", "output.flush_interval=0.1"},
                       dir);
 }
 
@@ -330,7 +330,7 @@ TEST(Runs, SigkillLeavesAReadableRun) {
     const pid_t pid =
         spawn_seiche({"run", SEICHE_SOURCE_DIR "/configs/wet_free_vibration.yaml", "--output", out.string(), "--set",
                       "fluid.dx=0.006", "--set", "time.end=1000", "--set", "output.snapshot_interval=0.002", "--set",
-                      "output.flush_interval_s=0.05", "--quiet"},
+                      "output.flush_interval=0.05", "--quiet"},
                      dir);
     ASSERT_GT(pid, 0);
     ChildGuard guard{pid};
@@ -389,7 +389,7 @@ TEST(Runs, AFullDiskStopsTheRunWithItsRowsReadable) {
   } unmount{disk.string()};
   const auto out = disk / "o";
   const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --output '" + out.string() +
-                                "' --set output.flush_interval_s=0.2 --quiet",
+                                "' --set output.flush_interval=0.2 --quiet",
                             dir);
   const std::string h5 = (out / "run.h5").string();
   const auto t = read_series(h5, "time");
