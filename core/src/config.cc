@@ -101,14 +101,24 @@ std::string join_list(const std::vector<std::string>& items) {
   return s;
 }
 
+// A decimal number as YAML writes it (digits, sign, point, exponent) or an
+// infinity; strtod alone also reads hexadecimal (0x10, 0x1p-7), nan and
+// leading blanks.
 bool parse_double(const std::string& text, double& value) {
   std::string t = text;
   if (t == ".inf" || t == "inf" || t == "+.inf") { value = INFINITY; return true; }
   if (t == "-.inf" || t == "-inf") { value = -INFINITY; return true; }
-  if (t.empty()) return false;
+  if (t.empty() || t.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
   char* end = nullptr;
   value = std::strtod(t.c_str(), &end);
   return end && *end == '\0';
+}
+
+// A scalar written as text, quoted or tagged !!str, is not a number even if
+// it reads as one.
+bool written_as_text(const YAML::Node& n) {
+  const std::string& tag = n.Tag();
+  return tag == "!" || tag == "tag:yaml.org,2002:str" || tag == "!!str";
 }
 
 bool parse_int(const std::string& text, long& value) {
@@ -363,6 +373,7 @@ double ConfigNode::number(const std::string& key, Range r) const {
   const YAML::Node n = doc_->at(join(path_, key));
   if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (" + r.describe() + ")");
   double v = 0.0;
+  if (n.IsScalar() && written_as_text(n)) fail(key, "expected a number, not a text (quoted or !!str)");
   if (!n.IsScalar() || !parse_double(n.Scalar(), v)) fail(key, "expected a number");
   if (!std::isfinite(v)) fail(key, "expected a finite number");
   if (!r.contains(v)) fail(key, "out of range; allowed: " + r.describe());
@@ -376,7 +387,7 @@ int ConfigNode::integer(const std::string& key, int lo, int hi) const {
   const std::string allowed = "integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (!n.IsDefined() || n.IsNull()) fail("missing required key '" + key + "' (" + allowed + ")");
   long v = 0;
-  if (!n.IsScalar() || !parse_int(n.Scalar(), v)) fail(key, "expected an integer; allowed: " + allowed);
+  if (!n.IsScalar() || written_as_text(n) || !parse_int(n.Scalar(), v)) fail(key, "expected an integer; allowed: " + allowed);
   if (v < lo || v > hi) fail(key, "out of range; allowed: " + allowed);
   return static_cast<int>(v);
 }
@@ -426,7 +437,7 @@ std::vector<double> ConfigNode::numbers(const std::string& key, Range r, int min
   std::vector<double> out;
   for (int i = 0; i < size; ++i) {
     double v = 0.0;
-    if (!n[i].IsScalar() || !parse_double(n[i].Scalar(), v) || !std::isfinite(v))
+    if (!n[i].IsScalar() || written_as_text(n[i]) || !parse_double(n[i].Scalar(), v) || !std::isfinite(v))
       fail(key, "element " + std::to_string(i) + " is not a number");
     if (!r.contains(v)) fail(key, "element " + std::to_string(i) + " out of range; allowed: " + r.describe());
     out.push_back(v);

@@ -51,8 +51,10 @@ RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
     if (polygon_signed_area(p.vertices) <= 0.0)
       wall.fail("vertices", "list the vertices counter-clockwise (the signed area is not positive)");
   }
-  p.edge_length = wall.number("edge_length", std::numeric_limits<double>::infinity(),
-                              Range::positive());
+  // `inf` (the default, as a run's stored scene writes it): edges are not split.
+  const bool unsplit = wall.has("edge_length") && (wall.text("edge_length") == "inf" || wall.text("edge_length") == ".inf");
+  p.edge_length = unsplit ? std::numeric_limits<double>::infinity()
+                          : wall.number("edge_length", std::numeric_limits<double>::infinity(), Range::positive());
   p.motion = read_motion(wall);
   // Inside the tank over the whole motion: a sine moves each vertex within
   // the box d in [-|A| (1 + |sin phi|), |A| (1 + |sin phi|)] per component.

@@ -354,6 +354,36 @@ TEST(Runs, SigkillLeavesAReadableRun) {
   }
 }
 
+// The scene a run stores in /meta (every default written out) is itself a
+// valid scene: `seiche check` takes it back, for a dry plate, a water, and a
+// rigid wall in water. Numbers are decimal: hexadecimal and text-tagged
+// values are refused.
+TEST(Runs, StoredSceneIsAValidScene) {
+  const auto dir = scratch("stored_scene");
+  const std::vector<std::string> scenes = {"dry_vibration.yaml", "sloshing_free.yaml", "rigid_plate_oscillating.yaml"};
+  for (const std::string& name : scenes) {
+    const auto out = dir / ("run_" + name);
+    const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/" + name + " --output '" + out.string() +
+                                  "' --set time.end=0.01 --quiet" +
+                                  (name == "dry_vibration.yaml" ? "" : " --set fluid.dx=0.006"),
+                              dir);
+    ASSERT_EQ(r.code, 0) << name << ": " << r.err;
+    const std::string stored = write_scene(dir, "stored_" + name, read_meta_text((out / "run.h5").string(), "scene"));
+    const auto c = run_seiche("check '" + stored + "'", dir);
+    EXPECT_EQ(c.code, 0) << name << ": " << c.err;
+  }
+  for (const char* v : {"0x10", "0x1p-7", "nan"}) {
+    const auto r = run_seiche(std::string("check " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --set time.end=") + v, dir);
+    EXPECT_EQ(r.code, 2) << v;
+    EXPECT_NE(r.err.find(std::string("time.end: value ") + v + ": expected a number"), std::string::npos) << r.err;
+  }
+  const std::string tagged = write_scene(dir, "tagged.yaml",
+                                         slurp(SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml") + "\n# end\n");
+  const auto r = run_seiche("check '" + tagged + "' --set 'time.end=!!str 0.5'", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("expected a number, not a text (quoted or !!str)"), std::string::npos) << r.err;
+}
+
 // A resolved scene over 64 KiB (HDF5's limit for an attribute in compact
 // storage) is stored whole (issue 13, item 6: the run used to fail).
 TEST(Runs, AResolvedSceneOver64KiBIsStored) {
