@@ -5,6 +5,7 @@ Run with Debian's interpreter (python3-matplotlib, python3-h5py):
 
     /usr/bin/python3 tools/plot.py RUN.h5 [RUN2.h5 ...] [--output DIR]
         [--labels A B ...] [--snapshots auto|none|T1,T2,...] [--t-max T]
+        [--reference FILE.csv ...]
 
 One file: excitation.png (table acceleration, velocity, displacement),
 kinetic_energy.png, tip_displacement.png (x and y), probe_pressure.png (every
@@ -17,6 +18,12 @@ and one snapshots_<label>.png per run. summary.txt lists each run's /meta
 results, peak table motion, peak tip displacement and the times of the first
 five peaks of |tip displacement x|, and water level extremes. Only the series
 present are plotted;
+--reference overlays measured or published curves: a CSV file whose first
+column is the time in s and whose other columns are each headed by the name
+of the series they compare with, optionally followed by its units in
+parentheses (`tip_displacement_x (m)`, as `seiche export --csv` writes
+them); a first line `# label: TEXT` names the curve in the legend (default:
+the file's name). Each column is drawn, black, on the panel of its series;
 axis labels take their units from the datasets' `units` attributes. The
 layout read is the one docs/output.md describes.
 """
@@ -86,7 +93,48 @@ def with_plate_suffixes(runs, panels):
     return out
 
 
-def plot_time_series(runs, out_dir, prefix, t_max):
+class ReferenceFileError(Exception):
+    """A --reference file that cannot be read as documented."""
+
+
+def read_reference(path, runs):
+    """(label, {series name: (t, values)}) from a reference CSV (module doc)."""
+    try:
+        with open(path) as f:
+            lines = f.read().splitlines()
+    except OSError as e:
+        raise ReferenceFileError(f"--reference {path}: cannot read it ({e.strerror})")
+    label = os.path.splitext(os.path.basename(path))[0]
+    if lines and lines[0].startswith("#"):
+        head = lines.pop(0)[1:].strip()
+        if head.startswith("label:"):
+            label = head[len("label:"):].strip() or label
+    lines = [ln for ln in lines if ln.strip() and not ln.startswith("#")]
+    if len(lines) < 3:
+        raise ReferenceFileError(f"--reference {path}: needs a header row and at least two rows of values")
+    names = [c.strip().split(" (")[0].strip() for c in lines[0].split(",")]
+    if len(names) < 2 or names[0] != "time":
+        raise ReferenceFileError(f"--reference {path}: the first column must be headed 'time' (s), then one column per series")
+    known = {n for r in runs for n in r.series}
+    for n in names[1:]:
+        if n not in known:
+            raise ReferenceFileError(f"--reference {path}: column '{n}' names no series of the run(s)")
+    rows = []
+    for k, ln in enumerate(lines[1:], start=2):
+        cells = ln.split(",")
+        if len(cells) != len(names):
+            raise ReferenceFileError(f"--reference {path}: data row {k - 1} has {len(cells)} values, the header {len(names)}")
+        try:
+            rows.append([float(c) for c in cells])
+        except ValueError:
+            raise ReferenceFileError(f"--reference {path}: data row {k - 1} holds a value that is not a number")
+    data = np.array(rows)
+    if not np.all(np.isfinite(data[:, 0])) or np.any(np.diff(data[:, 0]) <= 0):
+        raise ReferenceFileError(f"--reference {path}: the times must be finite and increasing")
+    return label, {n: (data[:, 0], data[:, j + 1]) for j, n in enumerate(names[1:])}
+
+
+def plot_time_series(runs, out_dir, prefix, t_max, references=()):
     """Every standard figure for which some run has data; returns the files written."""
     written = []
     figures = [(name, title, with_plate_suffixes(runs, panels)) for name, title, panels in FIGURES]
@@ -125,6 +173,12 @@ def plot_time_series(runs, out_dir, prefix, t_max):
                     twin.plot(t, y, lw=1.0, ls="--", color=color, label=f"{label} (right axis)")
                 else:
                     ax.plot(t, y, lw=1.0, color=color, label=label)
+            for k, (ref_label, series) in enumerate(references):
+                for name in names:
+                    if name in series:
+                        t, y = series[name]
+                        ax.plot(t, y, lw=1.2, color="k", ls=["-", "--", ":", "-."][k % 4], marker="." if len(t) < 60 else None,
+                                label=ref_label if len(names) == 1 else f"{ref_label}, {name}")
             ax.set_ylabel(axis_label(what, units))
             ax.grid(True, alpha=0.3)
             handles, labels_ = ax.get_legend_handles_labels()
@@ -268,6 +322,8 @@ def main(argv=None):
     parser.add_argument("--snapshots", default="auto",
                         help="'auto' (first five peaks of |tip displacement x|), 'none', or times T1,T2,...")
     parser.add_argument("--t-max", type=float, help="plot the time series up to this time (s)")
+    parser.add_argument("--reference", nargs="+", default=[], metavar="FILE.csv",
+                        help="measured or published curves to overlay (see the module's doc)")
     args = parser.parse_args(argv)
 
     if args.labels and len(args.labels) != len(args.runs):
@@ -282,11 +338,16 @@ def main(argv=None):
         seen[r.label] = seen.get(r.label, 0) + 1
         if seen[r.label] > 1:
             r.label = f"{r.label} ({seen[r.label]})"
+    try:
+        references = [read_reference(p, runs) for p in args.reference]
+    except ReferenceFileError as e:
+        print(f"plot.py: error: {e}", file=sys.stderr)
+        return 2
     out_dir = args.output or os.path.dirname(os.path.abspath(runs[0].path))
     os.makedirs(out_dir, exist_ok=True)
 
     several = len(runs) > 1
-    written = plot_time_series(runs, out_dir, "compare_" if several else "", args.t_max)
+    written = plot_time_series(runs, out_dir, "compare_" if several else "", args.t_max, references)
     for r in runs:
         name = f"snapshots_{r.label}.png".replace(" ", "_").replace("/", "_") if several else "snapshots.png"
         written += plot_snapshots(r, snapshot_times(r, args.snapshots), out_dir, name)

@@ -89,6 +89,18 @@ if "$py" "$here/plot.py" "$work/empty.h5" --output "$work/none" > "$work/none.tx
   fail=1
 fi
 grep -q "no /timeseries/time" "$work/none.txt" || { echo "unclear message: $(cat "$work/none.txt")"; fail=1; }
-if [ "${KEEP_PLOTS:-}" ]; then mkdir -p "$KEEP_PLOTS" && cp -r "$work/one" "$work/two" "$KEEP_PLOTS"/; fi
+# A reference curve (measured or published) on its series' panel; a column
+# that names no series is refused with one line, exit 2.
+printf '# label: published\ntime (s),tip_displacement_x (m)\n0.0,0.0\n0.14,0.030\n0.42,-0.024\n' > "$work/ref.csv"
+"$py" "$here/plot.py" "$work/wet/run.h5" --reference "$work/ref.csv" --snapshots none --output "$work/ref" > "$work/ref.txt"
+[ -s "$work/ref/tip_displacement.png" ] || { echo "no tip figure with a reference"; fail=1; }
+printf 'time,tip_deflection\n0,0\n1,1\n' > "$work/bad.csv"
+set +e
+"$py" "$here/plot.py" "$work/wet/run.h5" --reference "$work/bad.csv" --output "$work/bad" > "$work/bad.txt" 2>&1
+rc=$?
+set -e
+[ $rc -eq 2 ] || { echo "a reference column naming no series gave exit $rc"; fail=1; }
+grep -q "column 'tip_deflection' names no series" "$work/bad.txt" || { echo "unclear message: $(cat "$work/bad.txt")"; fail=1; }
+if [ "${KEEP_PLOTS:-}" ]; then mkdir -p "$KEEP_PLOTS" && cp -r "$work/one" "$work/two" "$work/ref" "$KEEP_PLOTS"/; fi
 [ $fail -eq 0 ] && echo "plot.py: all figures written"
 exit $fail

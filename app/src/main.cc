@@ -44,9 +44,11 @@ const Command kCommands[] = {
      "      potential flow (docs/modes.md); with --output, DIR/modes.h5 and XDMF\n"},
     {"plot",
      "  seiche plot RUN [RUN2 ...] [--output DIR] [--labels A B ...] [--snapshots auto|none|T1,T2,...]\n"
-     "              [--t-max T]\n"
+     "              [--t-max T] [--reference FILE.csv ...]\n"
      "      PNG figures and summary.txt from run files or run folders (tools/plot.py,\n"
-     "      Debian's python3-matplotlib)\n"},
+     "      Debian's python3-matplotlib); --reference overlays measured or published\n"
+     "      curves: CSV, first column `time`, the others headed by the series they\n"
+     "      compare with, an optional first line `# label: TEXT`\n"},
     {"export",
      "  seiche export RUN [--csv] [--dt S] [--vtk] [--output DIR]\n"
      "      --csv: every time series on a uniform grid of step S (default the scene's\n"
