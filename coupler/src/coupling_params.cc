@@ -52,7 +52,8 @@ RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
       wall.fail("vertices", "list the vertices counter-clockwise (the signed area is not positive)");
   }
   // `inf` (the default, as a run's stored scene writes it): edges are not split.
-  const bool unsplit = wall.has("edge_length") && (wall.text("edge_length") == "inf" || wall.text("edge_length") == ".inf");
+  const std::string edge = wall.has("edge_length") ? wall.text("edge_length") : std::string();
+  const bool unsplit = edge == "inf" || edge == ".inf";
   p.edge_length = unsplit ? std::numeric_limits<double>::infinity()
                           : wall.number("edge_length", std::numeric_limits<double>::infinity(), Range::positive());
   p.motion = read_motion(wall);

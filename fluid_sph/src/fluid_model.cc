@@ -749,6 +749,12 @@ void FluidModel::force_loop() {
   }
 }
 
+template <KernelType kKernel>
+void FluidModel::force_loop_for(bool laminar) {
+  if (any_barrier_) laminar ? force_loop<true, 1, kKernel>() : force_loop<true, 0, kKernel>();
+  else laminar ? force_loop<false, 1, kKernel>() : force_loop<false, 0, kKernel>();
+}
+
 void FluidModel::compute_rates(double t) {
   body_now_ = body_at(t);
   build_neighbour_data(rho_eval_, t);
@@ -756,13 +762,8 @@ void FluidModel::compute_rates(double t) {
   const bool correct = params_.gradient_correction == FluidParams::GradientCorrection::kernel;
   if (correct && grad_L_.size() != pos_.size()) gather_gradient_correction();
   const bool laminar = params_.viscosity.model == ViscosityParams::Model::laminar;
-  if (params_.kernel == KernelType::wendland_c2) {
-    if (any_barrier_) laminar ? force_loop<true, 1, KernelType::wendland_c2>() : force_loop<true, 0, KernelType::wendland_c2>();
-    else laminar ? force_loop<false, 1, KernelType::wendland_c2>() : force_loop<false, 0, KernelType::wendland_c2>();
-  } else {
-    if (any_barrier_) laminar ? force_loop<true, 1, KernelType::cubic_spline>() : force_loop<true, 0, KernelType::cubic_spline>();
-    else laminar ? force_loop<false, 1, KernelType::cubic_spline>() : force_loop<false, 0, KernelType::cubic_spline>();
-  }
+  if (params_.kernel == KernelType::wendland_c2) force_loop_for<KernelType::wendland_c2>(laminar);
+  else force_loop_for<KernelType::cubic_spline>(laminar);
   const Vec2 b = body_at(t);
   const long n = static_cast<long>(pos_.size());
   double a2_max = 0.0, mu_max = 0.0;

@@ -135,6 +135,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   void build_neighbour_data(const std::vector<double>& rho_for_pressure, double t);
   template <bool kBarriers, int kVisc, KernelType kKernel>
   void force_loop();
+  template <KernelType kKernel>
+  void force_loop_for(bool laminar);  // the force_loop for the barriers and viscosity model
   void shepard_filter();
   /// L_i of every real particle (fluid.gradient_correction: kernel): from a
   /// gather pass after packing, or from the moments the last force pass summed.
