@@ -139,20 +139,35 @@ void FluidModel::place_ghosts() {
 constexpr double kOnFace = 1e-3;
 
 bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double yj, int cell) const {
-  int faces[4];
-  int n = 0;
+  // The faces the segment crosses, and those an end lies on (a particle the
+  // contact has put back onto a face). An end on a face does not bar the
+  // pair by itself, but it counts where the segment leaves through the next
+  // face: from a particle on a face beside a corner, round the corner to the
+  // water over the adjacent face, as from one a round-off off that face.
+  // (Without it that water was barred while the ghosts it stands beside are
+  // not seen through the first face: a hole in the kernel that pushed the
+  // particle into the corner at about 2 g, where the contact put it back
+  // every step and it slid along the face.)
+  int faces[4], touched[2];
+  int n = 0, n_touched = 0;
   const double len = std::hypot(xj - xi, yj - yi);
   const double t_end = len > 0.0 ? kOnFace * params_.dx / len : 0.0;
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
     const int b = block_barrier_list_[q];
     const double t = segment_crossing(xi, yi, xj, yj, barriers_[b].a, barriers_[b].b);
-    if (t < 0.0 || t < t_end || t > 1.0 - t_end) continue;  // not crossed, or an end on the face
+    if (t < 0.0) continue;  // not crossed
     const int f = barrier_face_[b];
+    if (t < t_end || t > 1.0 - t_end) {  // an end on the face
+      if (n_touched < 2 && std::find(touched, touched + n_touched, f) == touched + n_touched) touched[n_touched++] = f;
+      continue;
+    }
     if (std::find(faces, faces + n, f) != faces + n) continue;
     if (n == 4) return true;
     faces[n++] = f;
   }
   if (n == 0) return false;
+  for (int a = 0; a < n_touched && n < 4; ++a)
+    if (std::find(faces, faces + n, touched[a]) == faces + n) faces[n++] = touched[a];
   if (n == 1) return true;
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b)

@@ -80,8 +80,8 @@ TEST(FluidGhosts, BlockAtRestCarriesItsBuoyancy) {
 // Water at rest next to the convex corners of a submerged block: after one
 // force pass the particles near the corners accelerate far less with ghosts
 // than with mirror images (whose corners are holes in the wall), and less
-// than a third of gravity. Measured at dx = 3 mm: ghosts 1.71 m/s^2 (the
-// fitted lattice's spacing is not quite the ghosts'), mirror images 117 m/s^2.
+// than a third of gravity. Measured at dx = 3 mm: ghosts 0.378 m/s^2 (the
+// fitted lattice's spacing is not quite the ghosts'), mirror images 131 m/s^2.
 TEST(FluidGhosts, QuietNextToConvexCorners) {
   FluidParams p = ftest::paper_tank(0.003);
   const auto block = rectangle(0.1, 0.0, 0.1, 0.05);
@@ -153,4 +153,44 @@ TEST(FluidGhosts, KernelIsFullBesideAPlatesCorners) {
   }
   EXPECT_GE(lo[0], lo[2]);
   EXPECT_LE(hi[0], hi[2]);
+}
+
+// A particle the contact has put back onto a face (fluid_sph/src/
+// structure_ghosts.cc, kOnFace) keeps a full kernel and is pushed off the
+// face, on the paper plate's 3 mm top too, where every pair to the water
+// beside the plate goes round a corner. Water at rest, dx = 3 mm, one
+// particle moved onto the face without a change of density, one force pass.
+// Measured (cubic spline): mid left face a.n = 59.8 m/s^2, sum V W 1.043;
+// left face 0.5 mm below the corner 20.5, 1.058; top face 0.5 mm from the
+// corner 15.1, 1.055; top face middle 16.5, 1.039. When a pair from a
+// particle on the face to the water round the corner was barred, the top
+// face pulled it in at 20.7 m/s^2 (sum V W 0.79) and the corner drew it
+// towards itself (a.n = -8.4 m/s^2, 0.85).
+TEST(FluidGhosts, AParticlePutOnAFaceIsPushedOffIt) {
+  const FluidParams p = ftest::paper_tank(0.003);
+  const auto plate = rectangle(0.1485, 0.0, 0.003, 0.08);
+  struct Spot {
+    Vec2 x, normal;
+    const char* name;
+  };
+  const Spot spots[] = {{Vec2(0.1485, 0.04), Vec2(-1, 0), "left face, middle"},
+                        {Vec2(0.1485, 0.0795), Vec2(-1, 0), "left face, 0.5 mm below the corner"},
+                        {Vec2(0.1490, 0.08), Vec2(0, 1), "top face, 0.5 mm from the corner"},
+                        {Vec2(0.1500, 0.08), Vec2(0, 1), "top face, middle"}};
+  for (const Spot& spot : spots) {
+    FluidModel m(p, ftest::paper_common(), {plate});
+    m.set_barriers(outline_barriers(plate));
+    std::size_t i = 0;
+    for (std::size_t k = 1; k < m.n_particles(); ++k)
+      if ((m.positions()[k] - spot.x).norm() < (m.positions()[i] - spot.x).norm()) i = k;
+    m.begin_step(0.0, 1e-9);
+    m.correct(i, spot.x - m.positions()[i], Vec2::Zero());
+    m.end_step(0.0, 1e-9);
+    const double push = m.accelerations()[i].dot(spot.normal);
+    const double sum = m.kernel_volume_sum(i);
+    std::printf("%s: a.n = %.2f m/s^2, sum V W %.3f\n", spot.name, push, sum);
+    EXPECT_GT(push, 9.81) << spot.name;
+    EXPECT_GT(sum, 0.95) << spot.name;
+    EXPECT_LT(sum, 1.10) << spot.name;
+  }
 }
