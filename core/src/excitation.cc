@@ -26,7 +26,6 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-std::string fmt(double v, int digits = 4) { return format_number(v, digits); }
 
 // Strict number parse: the whole token must be a finite number.
 bool parse_token(const std::string& token, double& value) {
@@ -94,12 +93,12 @@ double SineExcitation::displacement(double t) const {
 
 std::string SineExcitation::describe() const {
   std::ostringstream os;
-  os << "sine: a = " << fmt(p_.amplitude) << " m/s^2 sin(2 pi " << fmt(p_.frequency)
-     << " Hz (t - " << fmt(p_.start) << " s) + " << fmt(p_.phase) << ")";
-  if (std::isfinite(p_.duration)) os << " for " << fmt(p_.duration) << " s";
+  os << "sine: a = " << fmt(p_.amplitude, 4) << " m/s^2 sin(2 pi " << fmt(p_.frequency, 4)
+     << " Hz (t - " << fmt(p_.start, 4) << " s) + " << fmt(p_.phase, 4) << ")";
+  if (std::isfinite(p_.duration)) os << " for " << fmt(p_.duration, 4) << " s";
   os << ", start "
      << (p_.initial_state == Start::rest ? "at rest" : "on the periodic motion") << " (v0 = "
-     << fmt(v_in(0.0)) << " m/s, d0 = " << fmt(d_in(0.0)) << " m)";
+     << fmt(v_in(0.0), 4) << " m/s, d0 = " << fmt(d_in(0.0), 4) << " m)";
   return os.str();
 }
 
@@ -175,9 +174,9 @@ std::string MakrisBlackPulse::describe() const {
   const char* name = p_.type == Type::A ? "A" : p_.type == Type::B ? "B" : "C";
   os << "Makris-Black pulse " << name;
   if (p_.type == Type::C) os << p_.n << " (phi = " << fmt(phi0_ / pi, 5) << " pi)";
-  os << ": a_p = " << fmt(p_.amplitude) << " m/s^2, T_p = " << fmt(p_.period) << " s, from t = "
-     << fmt(p_.start) << " s to " << fmt(end_time()) << " s; final v = "
-     << fmt(velocity(end_time())) << " m/s, final d = " << fmt(displacement(end_time())) << " m";
+  os << ": a_p = " << fmt(p_.amplitude, 4) << " m/s^2, T_p = " << fmt(p_.period, 4) << " s, from t = "
+     << fmt(p_.start, 4) << " s to " << fmt(end_time(), 4) << " s; final v = "
+     << fmt(velocity(end_time()), 4) << " m/s, final d = " << fmt(displacement(end_time()), 4) << " m";
   return os.str();
 }
 
@@ -598,7 +597,7 @@ std::shared_ptr<const Excitation> make_sampled(const ConfigNode& s, const std::s
     accel = spline_acceleration(time, disp, v0);
     d0 = disp.front();
     note << "natural cubic spline through the displacement";
-    if (smoothing > 0.0) note << " after a " << fmt(smoothing) << " s moving average";
+    if (smoothing > 0.0) note << " after a " << fmt(smoothing, 4) << " s moving average";
   } else {
     accel = sig.value;
     const std::string baseline = s.choice("baseline", {"none", "polynomial"}, "polynomial");
@@ -635,11 +634,11 @@ std::shared_ptr<const Excitation> make_sampled(const ConfigNode& s, const std::s
   SampledExcitation probe(time, accel, v0, d0);
   std::ostringstream os;
   os << (at2 ? "record " : "table ") << path << " (" << quantity << ", " << time.size()
-     << " samples): window [" << fmt(start) << ", " << fmt(end) << "] s played from t = "
-     << fmt(delay) << " s, scale " << fmt(scale) << ", PGA " << fmt(probe.peak_acceleration())
-     << " m/s^2 at t = " << fmt(probe.peak_acceleration_time()) << " s, " << note.str()
-     << "; final v = " << fmt(probe.sample_velocities().back()) << " m/s, final d = "
-     << fmt(probe.sample_displacements().back()) << " m";
+     << " samples): window [" << fmt(start, 4) << ", " << fmt(end, 4) << "] s played from t = "
+     << fmt(delay, 4) << " s, scale " << fmt(scale, 4) << ", PGA " << fmt(probe.peak_acceleration(), 4)
+     << " m/s^2 at t = " << fmt(probe.peak_acceleration_time(), 4) << " s, " << note.str()
+     << "; final v = " << fmt(probe.sample_velocities().back(), 4) << " m/s, final d = "
+     << fmt(probe.sample_displacements().back(), 4) << " m";
   return std::make_shared<SampledExcitation>(std::move(time), std::move(accel), v0, d0, os.str());
 }
 

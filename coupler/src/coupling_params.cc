@@ -2,16 +2,13 @@
 #include <cmath>
 
 #include "seiche/core/config.h"
+#include "seiche/core/format.h"
 #include "seiche/coupler/coupled_model.h"
 #include "seiche/coupler/geometry.h"
 
 namespace seiche::coupling {
 
 namespace {
-
-std::string fmt(const Vec2& p) {
-  return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
-}
 
 RigidMotion read_motion(const ConfigNode& wall) {
   RigidMotion m;

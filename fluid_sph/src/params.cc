@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "seiche/core/config.h"
+#include "seiche/core/format.h"
 #include "seiche/core/limits.h"
 #include "seiche/core/model.h"
 #include "seiche/core/errors.h"
@@ -13,13 +14,6 @@
 namespace seiche::fluid {
 
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 WaterBox read_box(const ConfigNode& node, const Tank& tank) {
   WaterBox b;

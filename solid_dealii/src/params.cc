@@ -17,12 +17,6 @@ namespace seiche::solid {
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 const std::vector<std::string> kEdges = {"left", "right", "bottom", "top"};
 
 PlateEdge edge_of(const std::string& s) {

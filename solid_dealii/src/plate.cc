@@ -21,7 +21,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string fmt(double v, int prec = 6) { return format_number(v, prec); }
 
 // Voigt pairs (11, 22, 12) of the 2D tensors.
 constexpr int kVi[3] = {0, 1, 0};

@@ -59,6 +59,14 @@ inline Result run_seiche(const std::string& args, const std::filesystem::path& d
   return r;
 }
 
+/// `seiche run configs/SCENE --output OUT ARGS --quiet`, run in `dir` (ARGS
+/// shell-quoted as needed).
+inline Result run_config(const std::string& scene, const std::filesystem::path& out, const std::string& args,
+                         const std::filesystem::path& dir) {
+  return run_seiche(
+      "run " SEICHE_SOURCE_DIR "/configs/" + scene + " --output '" + out.string() + "' " + args + " --quiet", dir);
+}
+
 /// Writes a scene file and returns its path.
 inline std::string write_scene(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
   const auto p = dir / name;

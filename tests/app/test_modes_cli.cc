@@ -64,9 +64,7 @@ TEST(ModesCli, WritesModesResponseAndSidecars) {
 TEST(ModesCli, ForcedHistoryOfARunsStoredScene) {
   const auto dir = scratch("modes_forced");
   const auto run = dir / "run";
-  auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/wet_forced_response.yaml --output '" + run.string() +
-                          "' --set fluid.dx=0.006 --set time.end=0.002 --quiet",
-                      dir);
+  auto r = run_config("wet_forced_response.yaml", run, "--set fluid.dx=0.006 --set time.end=0.002", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string stored = write_scene(dir, "stored.yaml", read_meta_text((run / "run.h5").string(), "scene"));
   const auto out = dir / "lin";

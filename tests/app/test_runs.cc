@@ -26,9 +26,7 @@ std::vector<double> read_series(const std::string& file, const std::string& name
 TEST(Runs, DryVibrationWritesTipHistoryAndSnapshots) {
   const auto dir = scratch("dry_run");
   const auto out = dir / "out";
-  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --output '" + out.string() +
-                                "' --set time.end=0.05 --set output.snapshot_interval=0.025 --quiet",
-                            dir);
+  const auto r = run_config("dry_vibration.yaml", out, "--set time.end=0.05 --set output.snapshot_interval=0.025", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string h5 = (out / "run.h5").string();
   const auto t = read_series(h5, "time");
@@ -50,9 +48,8 @@ TEST(Runs, DryVibrationWritesTipHistoryAndSnapshots) {
 TEST(Runs, XdmfSidecarsReadWithMeshio) {
   const auto dir = scratch("meshio");
   const auto out = dir / "out";
-  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/wet_free_vibration.yaml --output '" + out.string() +
-                                "' --set fluid.dx=0.006 --set time.end=0.004 --set output.snapshot_interval=0.002 --quiet",
-                            dir);
+  const auto r = run_config("wet_free_vibration.yaml", out,
+                            "--set fluid.dx=0.006 --set time.end=0.004 --set output.snapshot_interval=0.002", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string xdmf = slurp(out / "particles.xdmf");
   EXPECT_NE(xdmf.find("/vertices</DataItem>"), std::string::npos) << xdmf.substr(0, 800);
@@ -76,9 +73,8 @@ TEST(Runs, ExportWritesCsvAndVtkEqualToTheRun) {
   const auto dir = scratch("export");
   const auto out = dir / "out";
   const auto exported = dir / "exported";
-  auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/wet_free_vibration.yaml --output '" + out.string() +
-                          "' --set fluid.dx=0.006 --set time.end=0.004 --set output.snapshot_interval=0.002 --quiet",
-                      dir);
+  auto r = run_config("wet_free_vibration.yaml", out,
+                      "--set fluid.dx=0.006 --set time.end=0.004 --set output.snapshot_interval=0.002", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   r = run_seiche("export '" + out.string() + "' --csv --dt 0.0005 --vtk --output '" + exported.string() + "'", dir);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -102,10 +98,10 @@ TEST(Runs, ExportWritesCsvAndVtkEqualToTheRun) {
 TEST(Runs, StructureGhostsPassTheWallsWorkToTheWater) {
   const auto dir = scratch("ghost_work");
   const auto out = dir / "out";
-  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/rigid_plate_oscillating.yaml --output '" + out.string() +
-                                "' --set fluid.dx=0.006 --set time.end=0.3 --set output.timeseries_interval=0 --set "
-                                "coupling.rigid_walls[0].motion.frequency=2.0 --set "
-                                "\"coupling.rigid_walls[0].motion.amplitude=[0.002,0]\" --quiet",
+  const auto r = run_config("rigid_plate_oscillating.yaml", out,
+                            "--set fluid.dx=0.006 --set time.end=0.3 --set output.timeseries_interval=0 --set "
+                            "coupling.rigid_walls[0].motion.frequency=2.0 --set "
+                            "\"coupling.rigid_walls[0].motion.amplitude=[0.002,0]\"",
                             dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string h5 = (out / "run.h5").string();
@@ -128,9 +124,7 @@ TEST(Runs, StructureGhostsPassTheWallsWorkToTheWater) {
 TEST(Runs, ForcedRecordsReportNoFreePeriod) {
   const auto dir = scratch("forced_meta");
   const auto out = dir / "out";
-  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_sine.yaml --output '" + out.string() +
-                                "' --set time.end=0.3 --quiet",
-                            dir);
+  const auto r = run_config("dry_sine.yaml", out, "--set time.end=0.3", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string h5 = (out / "run.h5").string();
   EXPECT_TRUE(read_dataset(h5, "/meta/measured_period_solid").empty());
@@ -256,9 +250,7 @@ TEST(Runs, SigtermStopsCleanlyAndARunningFolderIsRefused) {
   ASSERT_TRUE(wait_for_rows(h5, 0.01)) << slurp(dir / "stderr.txt");
   const auto second = dir / "second";
   std::filesystem::create_directories(second);
-  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --output '" + out.string() +
-                                "' --overwrite --set time.end=0.01 --quiet",
-                            second);
+  const auto r = run_config("dry_vibration.yaml", out, "--overwrite --set time.end=0.01", second);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("another seiche run (pid " + std::to_string(pid) + ")"), std::string::npos) << r.err;
   ASSERT_EQ(kill(pid, SIGTERM), 0);
@@ -418,9 +410,7 @@ TEST(Runs, AFullDiskStopsTheRunWithItsRowsReadable) {
     ~Unmount() { EXPECT_EQ(std::system(("umount '" + path + "'").c_str()), 0) << "left mounted: " << path; }
   } unmount{disk.string()};
   const auto out = disk / "o";
-  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml --output '" + out.string() +
-                                "' --set output.flush_interval=0.2 --quiet",
-                            dir);
+  const auto r = run_config("dry_vibration.yaml", out, "--set output.flush_interval=0.2", dir);
   const std::string h5 = (out / "run.h5").string();
   const auto t = read_series(h5, "time");
   const auto x = read_series(h5, "tip_displacement_x");

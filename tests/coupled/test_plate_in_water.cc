@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "scene.h"
+#include "test_sinks.h"
 #include "seiche/core/analysis.h"
 #include "seiche/coupler/coupled_model.h"
 #include "seiche/coupler/geometry.h"
@@ -31,22 +32,12 @@ const std::string kConfigs = SEICHE_SOURCE_DIR "/configs/";
 // Every run: coarse water on one thread, no output.
 const std::vector<std::string> kCoarse = {"fluid.dx=0.003", "fluid.threads=1"};
 
-struct Series : TimeSeriesSink {
-  std::map<std::string, std::vector<double>> v;
-  void put(const std::string& name, const std::string&, double value) override { v[name].push_back(value); }
-  const std::vector<double>& operator[](const std::string& name) const {
-    static const std::vector<double> none;
-    auto it = v.find(name);
-    return it == v.end() ? none : it->second;
-  }
-};
-
 struct CoupledRun {
   std::shared_ptr<Model> model;
   coupling::CoupledModel* coupled = nullptr;
   const solid::PlateSystem* plate = nullptr;
   std::vector<double> t;
-  Series s;
+  seiche::testing::SeriesSink s;
 };
 
 // Loads configs/<file> with the coarse settings and `extra` overrides, then

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "fakes.h"
+#include "test_sinks.h"
 #include "seiche/coupler/coupled_model.h"
 #include "seiche/coupler/geometry.h"
 
@@ -16,15 +17,6 @@ using seiche::coupling::testing::ScriptedParticles;
 using seiche::coupling::testing::SpringStructure;
 
 namespace {
-
-struct MapSink final : TimeSeriesSink {
-  std::map<std::string, double> values;
-  std::vector<std::string> names;
-  void put(const std::string& name, const std::string&, double v) override {
-    values[name] = v;
-    names.push_back(name);
-  }
-};
 
 // A slab whose top face is the line y = 0 (0.3 m long, 10 mm thick).
 RigidWallParams floor_slab(RigidMotion motion = {}) {
@@ -66,7 +58,7 @@ TEST(CoupledModel, ColumnRestsOnRigidLineWithReactionEqualToWeight) {
     for (const Vec2& x : ps->x) ASSERT_GE(x.y(), -1e-15) << "penetration at step " << step;
   }
   const double weight = n * m * 9.81;
-  MapSink sink;
+  seiche::testing::LastRowSink sink;
   model.record(sink);
   EXPECT_NEAR(sink.values["contact_force_y"], -weight, 1e-6 * weight);
   EXPECT_NEAR(sink.values["contact_force_x"], 0.0, 1e-12);
@@ -213,7 +205,7 @@ TEST(CoupledModel, UndampedColumnDroppedOnTheFloorGainsNoEnergy) {
   // the contact only dissipates.
   double dpe = 0.0;
   for (std::size_t i = 0; i < ps->x.size(); ++i) dpe += -ps->m[i] * ps->gravity.dot(ps->x[i] - x_start[i]);
-  MapSink sink;
+  seiche::testing::LastRowSink sink;
   model.record(sink);
   EXPECT_NEAR(sink.values["work_gravity_fluid"], -dpe, 1e-12 * drop);
   EXPECT_GE(sink.values["contact_dissipation"], -1e-12 * drop);
@@ -229,7 +221,7 @@ TEST(CoupledModel, RecordsTheSeriesAndSetsBarriers) {
   CoupledModel model = make_model(ps, {floor_slab(), baffle});
   EXPECT_EQ(ps->barriers.size(), 8u);  // 4 edges per rectangle
   model.step(0.0, 1e-4);
-  MapSink sink;
+  seiche::testing::LastRowSink sink;
   model.record(sink);
   for (const char* name : {"n_invaders", "max_overlap", "contact_force_x", "contact_force_y",
                            "contact_force_x_baffle", "contact_force_y_baffle",
@@ -238,7 +230,7 @@ TEST(CoupledModel, RecordsTheSeriesAndSetsBarriers) {
     EXPECT_EQ(sink.values.count(name), 1u) << name;
   EXPECT_GT(sink.values["max_overlap"], 0.0);
   // Same names in the same order on every row.
-  MapSink again;
+  seiche::testing::LastRowSink again;
   model.step(1e-4, 1e-4);
   model.record(again);
   EXPECT_EQ(sink.names, again.names);
@@ -280,7 +272,7 @@ TEST(CoupledModel, WallLoadIsSampledWithTheStructuresLoadWeights) {
     EXPECT_NEAR(f.norm(), std::sqrt(5.0) * std::abs(expected), 1e-12);
     EXPECT_EQ(ps->redo_calls, iterations);
     EXPECT_EQ(springs->n_solves, 2 + iterations);  // predictor, final, one per load pass
-    MapSink sink;
+    seiche::testing::LastRowSink sink;
     model.record(sink);
     EXPECT_NEAR(sink.values["pressure_force_x"], expected, 1e-12);
     EXPECT_EQ(sink.values.count("load_passes"), iterations == 0 ? 0u : 1u);

@@ -16,20 +16,12 @@
 #include <cstdlib>
 #include <map>
 
+#include "test_sinks.h"
 #include "seiche/coupler/coupled_model.h"
 #include "seiche/fluid/fluid_model.h"
 
 using namespace seiche;
 using namespace seiche::coupling;
-
-namespace {
-
-struct MapSink final : TimeSeriesSink {
-  std::map<std::string, double> values;
-  void put(const std::string& name, const std::string&, double v) override { values[name] = v; }
-};
-
-}  // namespace
 
 TEST(RigidPlateValidation, TwoCompartmentsHoldTheirLevels) {
   SceneCommon common;
@@ -70,7 +62,7 @@ TEST(RigidPlateValidation, TwoCompartmentsHoldTheirLevels) {
     model.step(t, dt);
     t += dt;
     ++n_steps;
-    MapSink s;
+    seiche::testing::LastRowSink s;
     model.record(s);
     if (std::getenv("SEICHE_VERBOSE") && n_steps % 400 == 0)
       std::printf("t %.3f left %.4f right %.4f fx %.2f inv %g\n", t, s.values["water_level_left"],

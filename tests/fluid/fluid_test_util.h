@@ -11,6 +11,7 @@
 #include "seiche/core/model.h"
 #include "seiche/core/scene.h"
 #include "seiche/fluid/fluid_model.h"
+#include "test_sinks.h"
 
 namespace seiche::fluid::ftest {
 
@@ -30,25 +31,16 @@ inline SceneCommon paper_common() {
   return c;
 }
 
-/// Collects rows of time series in memory.
-class SeriesRecorder final : public TimeSeriesSink {
+/// Collects rows of time series in memory, with the time of each row.
+class SeriesRecorder final : public seiche::testing::SeriesSink {
  public:
-  void put(const std::string& name, const std::string&, double value) override { data[name].push_back(value); }
   std::vector<double> time;
-  std::map<std::string, std::vector<double>> data;
   std::vector<std::pair<std::string, std::vector<double>>> as_list() const {
     return {data.begin(), data.end()};
   }
 };
 
-/// Collects meta results.
-class MetaRecorder final : public MetaSink {
- public:
-  void put(const std::string& key, double value, const std::string&) override { values[key] = value; }
-  void put_text(const std::string& key, const std::string& value) override { texts[key] = value; }
-  std::map<std::string, double> values;
-  std::map<std::string, std::string> texts;
-};
+using seiche::testing::MetaRecorder;
 
 /// Runs the model to t_end with the auto time step, recording every `every` seconds.
 inline void run(Model& model, double t_end, SeriesRecorder& rec, double every = 0.005) {

@@ -7,25 +7,9 @@
 #include <string>
 
 #include "plate_fixtures.h"
+#include "test_sinks.h"
 
 using seiche::Vec2;
-
-namespace {
-// One recorded row, by name.
-struct RecordedRow : seiche::TimeSeriesSink {
-  std::map<std::string, double> values;
-  std::map<std::string, std::string> units;
-  void put(const std::string& name, const std::string& u, double value) override {
-    values[name] = value;
-    units[name] = u;
-  }
-  double at(const std::string& name) const {
-    const auto it = values.find(name);
-    EXPECT_NE(it, values.end()) << name;
-    return it == values.end() ? 0.0 : it->second;
-  }
-};
-}  // namespace
 
 using namespace seiche::solid;
 using namespace seiche::solid::testing;
@@ -92,7 +76,7 @@ TEST(SolidStatics, MonitorsFollowTheCantileversDeflectionAndStress) {
   pl.tip_load = Vec2(P, 0.0);
   PlateSystem plate(s, 0, common_with_gravity(0.0));
   plate.solve_static(0.0);
-  RecordedRow row;
+  seiche::testing::LastRowSink row;
   plate.record(row);
   const double ei = bending_stiffness(s, t);
   for (int k = 0; k < 3; ++k) {

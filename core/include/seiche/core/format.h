@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "seiche/core/types.h"
+
 namespace seiche {
 
 /// `v` with `digits` significant digits, as std::ostream prints it ("1e-05", "0.08").
@@ -12,6 +14,15 @@ inline std::string format_number(double v, int digits = 12) {
   std::ostringstream os;
   os << std::setprecision(digits) << v;
   return os.str();
+}
+
+/// A number in a message or a description: `digits` significant digits
+/// (6, std::ostream's default, unless said).
+inline std::string fmt(double v, int digits = 6) { return format_number(v, digits); }
+
+/// A point in a message: "(x, y)" at `digits` significant digits.
+inline std::string fmt(const Vec2& p, int digits = 6) {
+  return "(" + format_number(p.x(), digits) + ", " + format_number(p.y(), digits) + ")";
 }
 
 /// The shortest form of `v` that reads back as exactly `v` ("0.9", not
