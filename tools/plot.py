@@ -10,7 +10,8 @@ Run with Debian's interpreter (python3-matplotlib, python3-h5py):
 One file: excitation.png (table acceleration, velocity, displacement),
 kinetic_energy.png, tip_displacement.png (x and y), probe_pressure.png (every
 pressure_<probe> series, Pa), water_level.png (every
-water_level_* series) and snapshots.png (particles coloured by pressure, the
+water_level_* series), monitors.png (displacement and von Mises stress at
+every plate monitor point) and snapshots.png (particles coloured by pressure, the
 plate by von Mises stress, at the first five peaks of the tip displacement, or
 at the given times). Several files: the same time-series figures with every
 run overlaid (wet against dry, plate against no plate), named compare_*.png,
@@ -59,6 +60,9 @@ FIGURES = [
     ]),
 ]
 WATER_LEVEL_PREFIX = "water_level_"
+# plates[i].monitors: series <prefix><monitor name> (docs/output.md).
+MONITOR_PANELS = [("displacement_x_", "displacement x"), ("displacement_y_", "displacement y"),
+                  ("von_mises_stress_", "von Mises stress")]
 PROBE_PREFIX = "pressure_"
 N_AUTO_SNAPSHOTS = 5
 
@@ -73,6 +77,18 @@ def water_level_panels(runs):
     order = {"water_level_left": 0, "water_level_right": 1}
     names.sort(key=lambda n: (order.get(n, 2), n))
     return [([n], "water level " + n[len(WATER_LEVEL_PREFIX):]) for n in names]
+
+
+def monitor_panels(runs):
+    """One panel per monitored quantity, every monitor point on it."""
+    out = []
+    for prefix, what in MONITOR_PANELS:
+        names = sorted({n for r in runs for n in r.series if n.startswith(prefix)})
+        if len(names) == 1:
+            out.append((names, f"{what} at {names[0][len(prefix):]}"))
+        elif names:
+            out.append((names, what))
+    return out
 
 
 def probe_panels(runs):
@@ -140,6 +156,7 @@ def plot_time_series(runs, out_dir, prefix, t_max, references=()):
     figures = [(name, title, with_plate_suffixes(runs, panels)) for name, title, panels in FIGURES]
     figures.append(("water_level", "Water level at the walls (above the floor)", water_level_panels(runs)))
     figures.append(("probe_pressure", "Pressure at the probes", probe_panels(runs)))
+    figures.append(("monitors", "Plate monitor points (relative to the tank)", monitor_panels(runs)))
     for fig_name, title, panels in figures:
         present = [(names, what) for names, what in panels if any(r.get(n) is not None for r in runs for n in names)]
         if not present:

@@ -27,7 +27,9 @@ def write(path, name, wet, plate):
     if plate:
         series.update({"tip_displacement_x": (tip_x, "m"), "tip_displacement_y": (-tip_x**2 / 0.08, "m"),
                        "kinetic_energy_per_mass_solid": (0.5 * (np.gradient(tip_x, t))**2, "J/kg"),
-                       "newton_iterations": (np.full_like(t, 2.0), "1")})
+                       "newton_iterations": (np.full_like(t, 2.0), "1"),
+                       "displacement_x_mid": (0.3 * tip_x, "m"), "displacement_y_mid": (-0.1 * tip_x**2 / 0.08, "m"),
+                       "von_mises_stress_root": (2e5 * np.abs(tip_x) / 0.035, "Pa")})
     if wet:
         eta = 0.01 * np.sin(2 * np.pi * t / 0.702) * np.exp(-0.5 * t)
         series.update({"water_level_left": (0.1 + eta, "m"), "water_level_right": (0.1 - eta, "m"),
@@ -74,7 +76,7 @@ EOF
   --snapshots 0.2,0.5 > "$work/two.txt"
 
 fail=0
-for f in one/summary.txt two/summary.txt one/excitation.png one/kinetic_energy.png one/tip_displacement.png one/water_level.png one/probe_pressure.png \
+for f in one/summary.txt two/summary.txt one/excitation.png one/kinetic_energy.png one/tip_displacement.png one/water_level.png one/probe_pressure.png one/monitors.png two/compare_monitors.png \
          one/snapshots.png two/compare_excitation.png two/compare_tip_displacement.png \
          two/compare_water_level.png two/snapshots_wet.png two/snapshots_dry.png; do
   if [ ! -s "$work/$f" ]; then
