@@ -62,8 +62,8 @@ RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
     for (const Vec2& corner : {Vec2(v - extent), Vec2(v + extent)})
       if (!tank.contains(corner, 1e-12))
         wall.fail(shape == "rectangle" ? "corner" : "vertices",
-                  "the wall reaches " + fmt(corner) + ", outside the tank [0, " +
-                      std::to_string(tank.length) + "] x [0, " + std::to_string(tank.height) + "]");
+                  "the wall reaches " + fmt(corner) + ", outside the tank [0, " + fmt(tank.length) + "] x [0, " +
+                      fmt(tank.height) + "]");
   }
   return p;
 }

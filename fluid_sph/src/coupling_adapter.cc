@@ -15,6 +15,7 @@ namespace seiche::fluid {
 void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barriers) {
   barriers_.clear();
   barrier_face_.clear();
+  barrier_normal_.clear();
   const bool ghosts = params_.structure_boundary == FluidParams::StructureBoundary::ghost;
   if (params_.structure_boundary != FluidParams::StructureBoundary::none) {
     walls_ = barriers;
@@ -51,7 +52,10 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
       for (int j = 0; j < nym; ++j) {
         auto map = [&](const Vec2& p) { return Vec2(ox[i] + sx[i] * p.x(), oy[j] + sy[j] * p.y()); };
         barriers_.push_back({map(b.a), map(b.b), b.va, b.vb, b.structure});
-        if (ghosts) barrier_face_.push_back(wall_face_[q]);
+        if (ghosts) {
+          barrier_face_.push_back(wall_face_[q]);
+          barrier_normal_.push_back(Vec2(sx[i] * wall_normal_[q].x(), sy[j] * wall_normal_[q].y()));
+        }
       }
   }
 

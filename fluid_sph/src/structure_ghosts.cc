@@ -140,17 +140,23 @@ constexpr double kOnFace = 1e-3;
 
 bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double yj, int cell) const {
   // The faces the segment crosses, and those an end lies on (a particle the
-  // contact has put back onto a face). An end on a face does not bar the
-  // pair by itself, but it counts where the segment leaves through the next
-  // face: from a particle on a face beside a corner, round the corner to the
-  // water over the adjacent face, as from one a round-off off that face.
-  // (Without it that water was barred while the ghosts it stands beside are
-  // not seen through the first face: a hole in the kernel that pushed the
-  // particle into the corner at about 2 g, where the contact put it back
-  // every step and it slid along the face.)
-  int faces[4], touched[2];
-  int n = 0, n_touched = 0;
-  const double len = std::hypot(xj - xi, yj - yi);
+  // contact has put back onto a face, or a round-off either side of it). An
+  // end on a face counts as a crossing of that face if the segment leaves
+  // the end into the structure through it (through every face the end lies
+  // on, at a vertex), and not at all if it leaves into the water or along
+  // the face. So a particle on a face beside a corner keeps its pair round
+  // the corner to the water over the adjacent face, as one a round-off off
+  // the face does, and two particles on opposite faces of a plate do not
+  // pair through it. (When the face an end lay on was dropped, the pair
+  // round the corner crossed one face and was barred, while the ghosts
+  // behind the corner are not seen through the first face: a hole in the
+  // kernel that pulled the particle into the face at about 2 g, where the
+  // contact put it back every step and it slid along the face.)
+  int faces[4], touched[2][4];
+  int n = 0, n_touched[2] = {0, 0};
+  bool into[2] = {true, true};
+  const double dx = xj - xi, dy = yj - yi;
+  const double len = std::hypot(dx, dy);
   const double t_end = len > 0.0 ? kOnFace * params_.dx / len : 0.0;
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
     const int b = block_barrier_list_[q];
@@ -158,16 +164,27 @@ bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double 
     if (t < 0.0) continue;  // not crossed
     const int f = barrier_face_[b];
     if (t < t_end || t > 1.0 - t_end) {  // an end on the face
-      if (n_touched < 2 && std::find(touched, touched + n_touched, f) == touched + n_touched) touched[n_touched++] = f;
+      const int e = t < t_end ? 0 : 1;
+      const Vec2& nrm = barrier_normal_[b];
+      const double out = (e == 0 ? 1.0 : -1.0) * (dx * nrm.x() + dy * nrm.y());  // < 0: into the structure
+      if (!(out < 0.0)) into[e] = false;
+      else if (n_touched[e] < 4 && std::find(touched[e], touched[e] + n_touched[e], f) == touched[e] + n_touched[e])
+        touched[e][n_touched[e]++] = f;
       continue;
     }
     if (std::find(faces, faces + n, f) != faces + n) continue;
     if (n == 4) return true;
     faces[n++] = f;
   }
+  for (int e = 0; e < 2; ++e) {
+    if (!into[e]) continue;
+    for (int a = 0; a < n_touched[e]; ++a) {
+      if (std::find(faces, faces + n, touched[e][a]) != faces + n) continue;
+      if (n == 4) return true;
+      faces[n++] = touched[e][a];
+    }
+  }
   if (n == 0) return false;
-  for (int a = 0; a < n_touched && n < 4; ++a)
-    if (std::find(faces, faces + n, touched[a]) == faces + n) faces[n++] = touched[a];
   if (n == 1) return true;
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b)

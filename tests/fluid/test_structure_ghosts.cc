@@ -158,39 +158,69 @@ TEST(FluidGhosts, KernelIsFullBesideAPlatesCorners) {
 // A particle the contact has put back onto a face (fluid_sph/src/
 // structure_ghosts.cc, kOnFace) keeps a full kernel and is pushed off the
 // face, on the paper plate's 3 mm top too, where every pair to the water
-// beside the plate goes round a corner. Water at rest, dx = 3 mm, one
-// particle moved onto the face without a change of density, one force pass.
-// Measured (cubic spline): mid left face a.n = 59.8 m/s^2, sum V W 1.043;
-// left face 0.5 mm below the corner 20.5, 1.058; top face 0.5 mm from the
-// corner 15.1, 1.055; top face middle 16.5, 1.039. When a pair from a
-// particle on the face to the water round the corner was barred, the top
-// face pulled it in at 20.7 m/s^2 (sum V W 0.79) and the corner drew it
-// towards itself (a.n = -8.4 m/s^2, 0.85).
-TEST(FluidGhosts, AParticlePutOnAFaceIsPushedOffIt) {
+// beside the plate goes round a corner; two particles on opposite faces do
+// not pair through the plate. Water at rest, dx = 3 mm, particles moved
+// onto the faces without a change of density, one force pass. Measured
+// (cubic spline): mid left face a.n = 59.8 m/s^2, sum V W 1.043; left face
+// 0.5 mm below the corner 20.5, 1.058; top face 0.5 mm from the corner
+// 15.1, 1.055; top face middle 16.5, 1.039. On the top left corner itself
+// it is pushed off at 55.8 m/s^2, its kernel overfull (1.283: it sees the
+// ghosts of both faces; a particle exactly on a vertex is rare). When a pair from a particle on the face to the water round the
+// corner was barred, the top face pulled it in at 20.7 m/s^2 (sum V W 0.79)
+// and the corner drew it towards itself (a.n = -8.4 m/s^2, 0.85).
+namespace {
+
+struct OnFace {
+  Vec2 acceleration;
+  double volume_sum;
+};
+
+// Moves the particle nearest each spot onto it; what the first one feels.
+OnFace put_on_plate(const std::vector<Vec2>& spots) {
   const FluidParams p = ftest::paper_tank(0.003);
   const auto plate = rectangle(0.1485, 0.0, 0.003, 0.08);
+  FluidModel m(p, ftest::paper_common(), {plate});
+  m.set_barriers(outline_barriers(plate));
+  std::vector<std::size_t> moved;
+  for (const Vec2& spot : spots) {
+    std::size_t i = 0;
+    for (std::size_t k = 1; k < m.n_particles(); ++k)
+      if ((m.positions()[k] - spot).norm() < (m.positions()[i] - spot).norm()) i = k;
+    moved.push_back(i);
+  }
+  m.begin_step(0.0, 1e-9);
+  for (std::size_t k = 0; k < spots.size(); ++k) m.correct(moved[k], spots[k] - m.positions()[moved[k]], Vec2::Zero());
+  m.end_step(0.0, 1e-9);
+  return {m.accelerations()[moved[0]], m.kernel_volume_sum(moved[0])};
+}
+
+}  // namespace
+
+TEST(FluidGhosts, AParticlePutOnAFaceIsPushedOffIt) {
   struct Spot {
     Vec2 x, normal;
     const char* name;
   };
   const Spot spots[] = {{Vec2(0.1485, 0.04), Vec2(-1, 0), "left face, middle"},
                         {Vec2(0.1485, 0.0795), Vec2(-1, 0), "left face, 0.5 mm below the corner"},
+                        {Vec2(0.1485, 0.08), Vec2(-1, 1).normalized(), "the top left corner"},
                         {Vec2(0.1490, 0.08), Vec2(0, 1), "top face, 0.5 mm from the corner"},
                         {Vec2(0.1500, 0.08), Vec2(0, 1), "top face, middle"}};
   for (const Spot& spot : spots) {
-    FluidModel m(p, ftest::paper_common(), {plate});
-    m.set_barriers(outline_barriers(plate));
-    std::size_t i = 0;
-    for (std::size_t k = 1; k < m.n_particles(); ++k)
-      if ((m.positions()[k] - spot.x).norm() < (m.positions()[i] - spot.x).norm()) i = k;
-    m.begin_step(0.0, 1e-9);
-    m.correct(i, spot.x - m.positions()[i], Vec2::Zero());
-    m.end_step(0.0, 1e-9);
-    const double push = m.accelerations()[i].dot(spot.normal);
-    const double sum = m.kernel_volume_sum(i);
-    std::printf("%s: a.n = %.2f m/s^2, sum V W %.3f\n", spot.name, push, sum);
+    const OnFace r = put_on_plate({spot.x});
+    const double push = r.acceleration.dot(spot.normal);
+    std::printf("%s: a.n = %.2f m/s^2, sum V W %.3f\n", spot.name, push, r.volume_sum);
     EXPECT_GT(push, 9.81) << spot.name;
-    EXPECT_GT(sum, 0.95) << spot.name;
-    EXPECT_LT(sum, 1.10) << spot.name;
+    if (spot.x == Vec2(0.1485, 0.08)) continue;
+    EXPECT_GT(r.volume_sum, 0.95) << spot.name;
+    EXPECT_LT(r.volume_sum, 1.10) << spot.name;
   }
+  // A second particle on the opposite face, 3 mm away through the plate,
+  // changes nothing for the first.
+  const OnFace alone = put_on_plate({Vec2(0.1485, 0.04)});
+  const OnFace facing = put_on_plate({Vec2(0.1485, 0.04), Vec2(0.1515, 0.04)});
+  std::printf("with a particle on the opposite face: sum V W %.6f (alone %.6f)\n", facing.volume_sum,
+              alone.volume_sum);
+  EXPECT_NEAR(facing.volume_sum, alone.volume_sum, 1e-12);
+  EXPECT_NEAR((facing.acceleration - alone.acceleration).norm(), 0.0, 1e-9 * alone.acceleration.norm());
 }

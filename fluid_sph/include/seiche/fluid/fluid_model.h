@@ -259,8 +259,10 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
 
   // Ghost boundary: each wall's face (a chain of edges between corners), each
   // barrier's (tank mirror copies keep their source's), the faces meeting
-  // each face at its ends, and the ghost sites in layers behind the faces.
+  // each face at its ends, and the ghost sites in layers behind the faces;
+  // each barrier's outward normal (a tank mirror copy's mirrored with it).
   std::vector<int> wall_face_, barrier_face_;
+  std::vector<Vec2> barrier_normal_;
   std::vector<std::array<int, 2>> face_adjacent_;
   struct GhostSite {
     int wall;       // edge it hangs from
