@@ -26,7 +26,6 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-
 // Strict number parse: the whole token must be a finite number.
 bool parse_token(const std::string& token, double& value) {
   if (token.empty()) return false;

@@ -1,7 +1,6 @@
 // Reading and validating the scene's `fluid:` section, and the builder.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "seiche/core/config.h"
 #include "seiche/core/format.h"

@@ -155,6 +155,12 @@ bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double 
   int faces[4], touched[2][4];
   int n = 0, n_touched[2] = {0, 0};
   bool into[2] = {true, true};
+  auto add = [&](int f) {  // false: more faces than a pair round one corner can cross
+    if (std::find(faces, faces + n, f) != faces + n) return true;
+    if (n == 4) return false;
+    faces[n++] = f;
+    return true;
+  };
   const double dx = xj - xi, dy = yj - yi;
   const double len = std::hypot(dx, dy);
   const double t_end = len > 0.0 ? kOnFace * params_.dx / len : 0.0;
@@ -172,18 +178,12 @@ bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double 
         touched[e][n_touched[e]++] = f;
       continue;
     }
-    if (std::find(faces, faces + n, f) != faces + n) continue;
-    if (n == 4) return true;
-    faces[n++] = f;
+    if (!add(f)) return true;
   }
-  for (int e = 0; e < 2; ++e) {
-    if (!into[e]) continue;
-    for (int a = 0; a < n_touched[e]; ++a) {
-      if (std::find(faces, faces + n, touched[e][a]) != faces + n) continue;
-      if (n == 4) return true;
-      faces[n++] = touched[e][a];
-    }
-  }
+  for (int e = 0; e < 2; ++e)
+    if (into[e])
+      for (int a = 0; a < n_touched[e]; ++a)
+        if (!add(touched[e][a])) return true;
   if (n == 0) return false;
   if (n == 1) return true;
   for (int a = 0; a < n; ++a)

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <set>
-#include <sstream>
 
 #include "seiche/core/config.h"
 #include "seiche/core/format.h"

@@ -21,7 +21,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-
 // Voigt pairs (11, 22, 12) of the 2D tensors.
 constexpr int kVi[3] = {0, 1, 0};
 constexpr int kVj[3] = {0, 1, 1};

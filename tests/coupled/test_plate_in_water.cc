@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
-#include <map>
 #include <string>
 #include <vector>
 

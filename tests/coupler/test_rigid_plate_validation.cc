@@ -14,7 +14,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <map>
 
 #include "test_sinks.h"
 #include "seiche/coupler/coupled_model.h"

@@ -165,9 +165,10 @@ TEST(FluidGhosts, KernelIsFullBesideAPlatesCorners) {
 // 0.5 mm below the corner 20.5, 1.058; top face 0.5 mm from the corner
 // 15.1, 1.055; top face middle 16.5, 1.039. On the top left corner itself
 // it is pushed off at 55.8 m/s^2, its kernel overfull (1.283: it sees the
-// ghosts of both faces; a particle exactly on a vertex is rare). When a pair from a particle on the face to the water round the
-// corner was barred, the top face pulled it in at 20.7 m/s^2 (sum V W 0.79)
-// and the corner drew it towards itself (a.n = -8.4 m/s^2, 0.85).
+// ghosts of both faces; a particle exactly on a vertex is rare). When a
+// pair from a particle on the face to the water round the corner was
+// barred, the top face pulled it in at 20.7 m/s^2 (sum V W 0.79) and the
+// corner drew it towards itself (a.n = -8.4 m/s^2, 0.85).
 namespace {
 
 struct OnFace {
@@ -189,7 +190,8 @@ OnFace put_on_plate(const std::vector<Vec2>& spots) {
     moved.push_back(i);
   }
   m.begin_step(0.0, 1e-9);
-  for (std::size_t k = 0; k < spots.size(); ++k) m.correct(moved[k], spots[k] - m.positions()[moved[k]], Vec2::Zero());
+  for (std::size_t k = 0; k < spots.size(); ++k)
+    m.correct(moved[k], spots[k] - m.positions()[moved[k]], Vec2::Zero());
   m.end_step(0.0, 1e-9);
   return {m.accelerations()[moved[0]], m.kernel_volume_sum(moved[0])};
 }
@@ -200,18 +202,19 @@ TEST(FluidGhosts, AParticlePutOnAFaceIsPushedOffIt) {
   struct Spot {
     Vec2 x, normal;
     const char* name;
+    bool full_kernel;  // the vertex sees the ghosts of both faces
   };
-  const Spot spots[] = {{Vec2(0.1485, 0.04), Vec2(-1, 0), "left face, middle"},
-                        {Vec2(0.1485, 0.0795), Vec2(-1, 0), "left face, 0.5 mm below the corner"},
-                        {Vec2(0.1485, 0.08), Vec2(-1, 1).normalized(), "the top left corner"},
-                        {Vec2(0.1490, 0.08), Vec2(0, 1), "top face, 0.5 mm from the corner"},
-                        {Vec2(0.1500, 0.08), Vec2(0, 1), "top face, middle"}};
+  const Spot spots[] = {{Vec2(0.1485, 0.04), Vec2(-1, 0), "left face, middle", true},
+                        {Vec2(0.1485, 0.0795), Vec2(-1, 0), "left face, 0.5 mm below the corner", true},
+                        {Vec2(0.1485, 0.08), Vec2(-1, 1).normalized(), "the top left corner", false},
+                        {Vec2(0.1490, 0.08), Vec2(0, 1), "top face, 0.5 mm from the corner", true},
+                        {Vec2(0.1500, 0.08), Vec2(0, 1), "top face, middle", true}};
   for (const Spot& spot : spots) {
     const OnFace r = put_on_plate({spot.x});
     const double push = r.acceleration.dot(spot.normal);
     std::printf("%s: a.n = %.2f m/s^2, sum V W %.3f\n", spot.name, push, r.volume_sum);
     EXPECT_GT(push, 9.81) << spot.name;
-    if (spot.x == Vec2(0.1485, 0.08)) continue;
+    if (!spot.full_kernel) continue;
     EXPECT_GT(r.volume_sum, 0.95) << spot.name;
     EXPECT_LT(r.volume_sum, 1.10) << spot.name;
   }
