@@ -76,8 +76,15 @@ void CoupledModel::set_barriers() {
   for (std::size_t k = 0; k < structure_ptrs_.size(); ++k) {
     const Structure* s = structure_ptrs_[k];
     for (const auto& e : s->boundary_edges()) {
-      barriers.push_back({s->position(e.a), s->position(e.b), s->velocity(e.a), s->velocity(e.b),
-                          static_cast<int>(k)});
+      Barrier b;
+      b.a = s->position(e.a);
+      b.b = s->position(e.b);
+      b.va = s->velocity(e.a);
+      b.vb = s->velocity(e.b);
+      b.aa = s->acceleration(e.a);
+      b.ab = s->acceleration(e.b);
+      b.structure = static_cast<int>(k);
+      barriers.push_back(b);
       barrier_owner_.push_back({static_cast<int>(k), e.a, e.b});
     }
   }

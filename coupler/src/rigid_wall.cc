@@ -20,6 +20,12 @@ Vec2 RigidMotion::velocity(double t) const {
   return amplitude * (w * std::cos(w * t + phase));
 }
 
+Vec2 RigidMotion::acceleration(double t) const {
+  if (type == Type::fixed) return Vec2::Zero();
+  const double w = 2.0 * M_PI * frequency;
+  return amplitude * (-w * w * std::sin(w * t + phase));
+}
+
 RigidWall::RigidWall(std::string name, std::vector<Vec2> vertices, RigidMotion motion,
                      double max_edge_length)
     : name_(std::move(name)), corners_(std::move(vertices)), motion_(motion) {
@@ -62,6 +68,7 @@ void RigidWall::solve_step(double t, double dt, const std::vector<NodalLoad>&) {
   // The motion is prescribed: loads change nothing (they are the wall's reaction).
   d_new_ = motion_.displacement(t + dt);
   v_new_ = motion_.velocity(t + dt);
+  a_new_ = motion_.acceleration(t + dt);
 }
 
 void RigidWall::compliance(const std::vector<NodalLoad>&, std::vector<Vec2>& du) const {

@@ -51,7 +51,10 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
     for (int i = 0; i < nxm; ++i)
       for (int j = 0; j < nym; ++j) {
         auto map = [&](const Vec2& p) { return Vec2(ox[i] + sx[i] * p.x(), oy[j] + sy[j] * p.y()); };
-        barriers_.push_back({map(b.a), map(b.b), b.va, b.vb, b.structure});
+        seiche::coupling::Barrier copy = b;  // only its segment is used
+        copy.a = map(b.a);
+        copy.b = map(b.b);
+        barriers_.push_back(copy);
         if (ghosts) {
           barrier_face_.push_back(wall_face_[q]);
           barrier_normal_.push_back(Vec2(sx[i] * wall_normal_[q].x(), sy[j] * wall_normal_[q].y()));
@@ -106,6 +109,7 @@ void FluidModel::set_barriers(const std::vector<seiche::coupling::Barrier>& barr
   // is the initial one, which is redone so the first kick respects them too.
   if (n_steps_ == 0 && !in_step_) {
     grad_L_.clear();  // the kernel gradient correction is gathered again, with the barriers
+    vel_eval_ = vel_;
     compute_rates(time_);
   }
 }
@@ -122,8 +126,8 @@ bool FluidModel::redo_final_pass(double t, double dt) {
     vel_[i] -= half * (acc_[i] + ext_force_[i] / mass_[i]);
     rho_[i] -= half * drho_[i];
   }
-  compute_rates(t + dt);
-  account_ghost_work(dt, true);
+  compute_rates(t + dt);  // at the velocity end_step predicted (vel_eval_), as the pass it redoes
+  account_work(dt, true);
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
   for (long i = 0; i < n; ++i) {
     vel_[i] += half * (acc_[i] + ext_force_[i] / mass_[i]);

@@ -184,8 +184,19 @@ void FluidModel::record(TimeSeriesSink& out) const {
     // The structure ghosts' work on the water, kinetic and internal: against
     // the structures' work through their loads (work_pressure_structures), what
     // the boundary takes or gives (docs/fluid.md, "The ghost boundary's energy").
-    out.put("work_ghosts_kinetic_fluid", "J/m", ghost_work_[0]);
-    out.put("work_ghosts_internal_fluid", "J/m", ghost_work_[1]);
+    out.put("work_ghosts_kinetic_fluid", "J/m", work_[kGhostKinetic]);
+    out.put("work_ghosts_internal_fluid", "J/m", work_[kGhostInternal]);
+  }
+  if (params_.energy_terms) {
+    // The other terms of the water's budget (docs/fluid.md, "The energy budget").
+    out.put("work_viscosity_fluid", "J/m", work_[kViscosity]);
+    out.put("work_density_diffusion_fluid", "J/m", work_[kDiffusion]);
+    out.put("work_images_kinetic_fluid", "J/m", work_[kImageKinetic]);
+    out.put("work_images_internal_fluid", "J/m", work_[kImageInternal]);
+    out.put("work_surface_hold_fluid", "J/m", work_[kSurfaceHold]);
+    out.put("work_pressure_lag_fluid", "J/m", work_[kPressureLag]);
+    out.put("potential_energy_fluid", "J/m", potential_energy());
+    out.put("internal_energy_fluid", "J/m", internal_energy());
   }
   for (const NamedPoint& p : params_.probes) out.put("pressure_" + p.name, "Pa", probe_pressure(p.point));
   out.put("n_particles", "1", static_cast<double>(pos_.size()));
@@ -209,6 +220,12 @@ std::vector<Snapshot> FluidModel::snapshots() const {
     id.data[i] = ids_[i];
   }
   s.point_fields = {std::move(vel), std::move(pressure), std::move(density), std::move(id)};
+  if (params_.energy_terms) {
+    // What each particle's pairs have dissipated since t = 0 (its half of each).
+    Field lost{"dissipated_energy", "J/m", 1, std::vector<double>(n, 0.0)};
+    for (std::size_t i = 0; i < std::min(n, dissipated_.size()); ++i) lost.data[i] = dissipated_[i];
+    s.point_fields.push_back(std::move(lost));
+  }
   return {std::move(s)};
 }
 

@@ -53,6 +53,7 @@ FluidModel::FluidModel(const FluidParams& params, const SceneCommon& common,
 
   generate_particles(structures);
   rho_eval_ = rho_;
+  vel_eval_ = vel_;
   compute_rates(0.0);
 }
 
@@ -249,8 +250,8 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   for (long i = 0; i < n_real; ++i) {
     all_x_[i] = pos_[i].x();
     all_y_[i] = pos_[i].y();
-    all_vx_[i] = vel_[i].x();
-    all_vy_[i] = vel_[i].y();
+    all_vx_[i] = vel_eval_[i].x();
+    all_vy_[i] = vel_eval_[i].y();
     all_rho_[i] = rho_for_pressure[i];
     all_src_[i] = static_cast<int>(i);
   }
@@ -274,8 +275,10 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   const double t_sign = no_slip ? -1.0 : 1.0;
   const Vec2 body = body_at(t);
   const double p_floor = -0.5 * eos_.stiffness();
-  auto continued_density = [&](double rho, const Vec2& from, const Vec2& to) {
-    const double p = eos_.pressure(rho) + rho * body.dot(to - from);
+  // Across a structure's face the pressure is continued with b - a, a the
+  // face's acceleration (the normal momentum balance at a moving wall).
+  auto continued_density = [&](double rho, const Vec2& from, const Vec2& to, const Vec2& a_wall = Vec2::Zero()) {
+    const double p = eos_.pressure(rho) + rho * (body - a_wall).dot(to - from);
     return eos_.density(std::max(p, p_floor));
   };
   // Structure images (structure_boundary: mirror): a particle within the
@@ -293,6 +296,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     double eta;
     char kind;
     double m;
+    Vec2 a;  // the structure's acceleration there (ghosts)
   };
   std::vector<Seed> seeds;
   const bool ghosts = params_.structure_boundary == FluidParams::StructureBoundary::ghost;
@@ -300,7 +304,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     for (std::size_t g = 0; g < ghost_sites_.size(); ++g) {
       if (!tank_.contains(ghost_x_[g])) continue;
       const GhostSite& site = ghost_sites_[g];
-      seeds.push_back({ghost_x_[g], ghost_v_[g], params_.density, -1, site.wall, site.eta, 2, site.volume});
+      seeds.push_back({ghost_x_[g], ghost_v_[g], params_.density, -1, site.wall, site.eta, 2, site.volume, ghost_a_[g]});
     }
   }
   if (!walls_.empty() && params_.structure_boundary == FluidParams::StructureBoundary::mirror) {
@@ -339,11 +343,14 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
         const Vec2& nrm = wall_normal_[b.wall];
         const double eta = std::clamp(b.eta, 0.0, 1.0);
         const Vec2 vw = (1.0 - eta) * bar.va + eta * bar.vb;
+        const Vec2 aw = (1.0 - eta) * bar.aa + eta * bar.ab;
         Seed sd;
         sd.x = p - 2.0 * b.s * nrm;
         if (!tank_.contains(sd.x)) continue;  // a structure next to a tank wall: its images would fold back
-        sd.v = no_slip ? Vec2(2.0 * vw - vel_[i]) : Vec2(vel_[i] - 2.0 * (vel_[i] - vw).dot(nrm) * nrm);
-        sd.rho = hydrostatic_images ? continued_density(rho_for_pressure[i], p, sd.x) : rho_for_pressure[i];
+        const Vec2& vi = vel_eval_[i];
+        sd.v = no_slip ? Vec2(2.0 * vw - vi) : Vec2(vi - 2.0 * (vi - vw).dot(nrm) * nrm);
+        sd.rho = hydrostatic_images ? continued_density(rho_for_pressure[i], p, sd.x, aw) : rho_for_pressure[i];
+        sd.a = aw;
         sd.src = static_cast<int>(i);
         sd.wall = b.wall;
         sd.eta = eta;
@@ -354,8 +361,12 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     }
   }
   n_structure_images_ = 0;
+  // The ghosts' accelerations, for their pressure (extrapolate_ghost_pressures).
+  if (ghosts) all_acc_.assign(n, Vec2::Zero());
+  else all_acc_.clear();
   auto push = [&](double x, double y, double vx, double vy, double rho, int src, char kind, int wall, double eta,
-                  double m) {
+                  double m, const Vec2& a) {
+    if (ghosts) all_acc_.push_back(a);
     all_x_.push_back(x);
     all_y_.push_back(y);
     all_vx_.push_back(vx);
@@ -374,7 +385,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     const bool seed = q >= n;
     const Seed* sd = seed ? &seeds[q - n] : nullptr;
     const Vec2 p0 = seed ? sd->x : pos_[q];
-    const Vec2 v0 = seed ? sd->v : vel_[q];
+    const Vec2 v0 = seed ? sd->v : vel_eval_[q];
     const double rho0 = seed ? sd->rho : rho_for_pressure[q];
     const int src = seed ? sd->src : static_cast<int>(q);
     const char kind = seed ? sd->kind : 0;
@@ -382,7 +393,8 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     const int wall = seed ? sd->wall : -1;
     const double eta = seed ? sd->eta : 0.0;
     const double m = seed ? sd->m : mass_[q];
-    if (seed) push(p0.x(), p0.y(), v0.x(), v0.y(), rho0, src, kind, wall, eta, m);
+    const Vec2 a0 = seed ? sd->a : Vec2::Zero();
+    if (seed) push(p0.x(), p0.y(), v0.x(), v0.y(), rho0, src, kind, wall, eta, m, a0);
     const double x = p0.x(), y = p0.y();
     double mx[3], my[3];
     double sx[3], sy[3];
@@ -402,7 +414,8 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
         // that of a y-wall on vx.
         const double fx = sx[a] * (sy[b] < 0.0 ? t_sign : 1.0);
         const double fy = sy[b] * (sx[a] < 0.0 ? t_sign : 1.0);
-        push(mx[a], my[b], fx * v0.x(), fy * v0.y(), rho_g, src, image_kind, wall, eta, m);
+        push(mx[a], my[b], fx * v0.x(), fy * v0.y(), rho_g, src, image_kind, wall, eta, m,
+             Vec2(sx[a] * a0.x(), sy[b] * a0.y()));
       }
     }
   }
@@ -535,12 +548,24 @@ void FluidModel::force_loop() {
   const bool wall_images = kBarriers && n_walls > 0;
   if (wall_images) wall_buffer_.assign(2 * n_walls * static_cast<std::size_t>(n_threads_), Vec2::Zero());
   constexpr int kPad = 8;  // doubles per thread: one cache line
-  ghost_power_buffer_.assign(kPad * static_cast<std::size_t>(n_threads_), 0.0);
+  static_assert(kTerms <= kPad, "energy terms: one cache line per thread");
+  power_buffer_.assign(kPad * static_cast<std::size_t>(n_threads_), 0.0);
+  const bool budget = params_.energy_terms;
+  if (budget) dissipation_rate_.assign(pos_.size(), 0.0);
+  double* diss_out = budget ? dissipation_rate_.data() : nullptr;
+  // The accelerations by term whose kinetic work is summed with the step's
+  // full velocity afterwards (account_work): the ghosts', and with the budget
+  // the viscosity's (between particles) and the images'.
+  term_acc_.assign(budget ? 3 : 1, std::vector<Vec2>());
+  for (auto& a : term_acc_) a.assign(pos_.size(), Vec2::Zero());
+  Vec2* acc_ghost = term_acc_[0].data();
+  Vec2* acc_visc = budget ? term_acc_[1].data() : nullptr;
+  Vec2* acc_image = budget ? term_acc_[2].data() : nullptr;
 
 #pragma omp parallel num_threads(n_threads_)
   {
     Vec2* my_walls = wall_images ? wall_buffer_.data() + 2 * n_walls * omp_get_thread_num() : nullptr;
-    double* my_power = ghost_power_buffer_.data() + kPad * omp_get_thread_num();
+    double* my_power = power_buffer_.data() + kPad * omp_get_thread_num();
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
       acc[i].setZero();
@@ -578,6 +603,8 @@ void FluidModel::force_loop() {
               const double vxi = svx[ki], vyi = svy[ki];
               const double rhoi = srho[ki], mi = sm[ki], pi_ = sp[ki], ci = sc[ki];
               double ax = 0.0, ay = 0.0, drho = 0.0, xx = 0.0, xy = 0.0, mu_max = 0.0;
+              double diss = 0.0;  // fluid.energy_terms: what i's half of its pairs dissipate
+              double agx = 0.0, agy = 0.0, avx = 0.0, avy = 0.0, aix = 0.0, aiy = 0.0;  // by term
               double mxx = 0.0, mxy = 0.0, myy = 0.0;  // the gradient moment, when corrected
               double cgx = 0.0, cgy = 0.0, ngx = 0.0, ngy = 0.0;  // concentration gradients, when shifting
               for (int row = y0; row <= y1; ++row) {
@@ -616,15 +643,18 @@ void FluidModel::force_loop() {
                   const double cont = (dvx * ex + dvy * ey) * fr;  // continuity, times m of the other (vr fr uncorrected)
                   double pij = pi_ + sp[k];
                   double mu = 0.0;
+                  double visc = 0.0;  // the viscous part of pij
                   if constexpr (kVisc == 0) {
                     if (vr < 0.0) {  // approaching pairs only (Monaghan 1992)
                       mu = -h * vr / (r2 + eta2);
-                      pij += (alpha * 0.5 * (ci + sc[k]) * mu + beta * mu * mu) * inv_rho_bar;
+                      visc = (alpha * 0.5 * (ci + sc[k]) * mu + beta * mu * mu) * inv_rho_bar;
+                      pij += visc;
                     }
                   }
                   const double fp = pij * fr;
                   // Momentum per mass of the other: -gx, -gy on i, +gx, +gy on j.
                   double gx = fp * ex, gy = fp * ey;
+                  double fv = 0.0;  // laminar: the viscous force per m_i m_j and relative velocity
                   if (moment) {
                     // The moment for the next step's L and free-surface test.
                     const double c = -fr / rhoj * mj;  // V_j (-dW/dr / r)
@@ -657,7 +687,7 @@ void FluidModel::force_loop() {
                     }
                   }
                   if constexpr (kVisc == 1) {
-                    const double fv = four_nu * fr * r2 * 0.5 * inv_rho_bar / (r2 + eta2);
+                    fv = four_nu * fr * r2 * 0.5 * inv_rho_bar / (r2 + eta2);
                     gx -= fv * dvx;
                     gy -= fv * dvy;
                     mu = h * std::abs(vr) / (r2 + eta2);
@@ -678,6 +708,26 @@ void FluidModel::force_loop() {
                   xx -= mj * wv * dvx;
                   xy -= mj * wv * dvy;
                   mu_max = std::max(mu_max, mu);
+                  if (budget) {
+                    if (real) {
+                      // The viscous force per m_i m_j on i, and the diffusion's
+                      // power through both internal energies (p / rho^2 drho).
+                      const double gvx = visc * fr * ex - fv * dvx, gvy = visc * fr * ey - fv * dvy;
+                      avx -= mj * gvx;
+                      avy -= mj * gvy;
+                      acc_visc[ssrc[k]] += Vec2(mi * gvx, mi * gvy);
+                      const double pd = mi * mj * dd * (sp[k] / rhoi - pi_ / rhoj);
+                      my_power[kDiffusion] += pd;
+                      // The pair's dissipation, half to each (half-step velocities).
+                      const double lost = 0.5 * (mi * mj * (visc * cont - fv * (dvx * dvx + dvy * dvy)) - pd);
+                      diss += lost;
+                      diss_out[ssrc[k]] += lost;
+                    } else if (!(wall_images && skind[k] == 2)) {
+                      aix += pax;
+                      aiy += pay;
+                      my_power[kImageInternal] += mi * pi_ * (mj * cont - dd * mj / rhoj);
+                    }
+                  }
                   if (real) {
                     const int j = ssrc[k];
                     acc[j] += Vec2(mi * gx, mi * gy);
@@ -693,8 +743,9 @@ void FluidModel::force_loop() {
                     my_walls[2 * wall] += (1.0 - eta) * f;
                     my_walls[2 * wall + 1] += eta * f;
                     // What the pair gives the water: m_i a . v_i, and m_i p_i / rho_i^2 drho_i.
-                    my_power[0] += mi * (pax * vxi + pay * vyi);
-                    my_power[1] += mi * pi_ * (mj * cont - dd * mj / rhoj);
+                    agx += pax;
+                    agy += pay;
+                    my_power[kGhostInternal] += mi * pi_ * (mj * cont - dd * mj / rhoj);
                   } else if (structure_image && wall_images && skind[k] == 1) {
                     // The wall's share: the normal component, equal and opposite,
                     // lumped at the ends of the edge the image was made across, at the
@@ -724,6 +775,12 @@ void FluidModel::force_loop() {
                 moment[i][2] += myy;
               }
               drho_out[i] += drho;
+              acc_ghost[i] += Vec2(agx, agy);
+              if (budget) {
+                diss_out[i] += diss;
+                acc_visc[i] += Vec2(avx, avy);
+                acc_image[i] += Vec2(aix, aiy);
+              }
               xsph[i] += Vec2(xx, xy);
               mu_out[i] = std::max(mu_out[i], mu_max);
             }
@@ -734,10 +791,9 @@ void FluidModel::force_loop() {
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) xsph[i] *= eps;
   }
-  ghost_power_[0] = ghost_power_[1] = 0.0;
-  for (int th = 0; th < n_threads_; ++th) {
-    ghost_power_[0] += ghost_power_buffer_[kPad * th];
-    ghost_power_[1] += ghost_power_buffer_[kPad * th + 1];
+  for (int c = 0; c < kTerms; ++c) {
+    power_[c] = 0.0;
+    for (int th = 0; th < n_threads_; ++th) power_[c] += power_buffer_[kPad * th + c];
   }
   if (wall_images) {
     for (auto& l : wall_loads_) l = {};
@@ -812,11 +868,16 @@ void FluidModel::hold_surface_density() {
   if (grad_M_.size() != pos_.size()) return;
   const long n = static_cast<long>(pos_.size());
   const double rho0 = eos_.rho0;
-#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  double work = 0.0;  // the internal energy the hold takes (fluid.energy_terms)
+#pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(+ : work)
   for (long i = 0; i < n; ++i) {
     const std::array<double, 3>& m = grad_M_[i];
-    if (rho_[i] < rho0 && at_free_surface(m[0], m[1], m[2])) rho_[i] = rho0;
+    if (rho_[i] < rho0 && at_free_surface(m[0], m[1], m[2])) {
+      work += mass_[i] * (eos_.internal_energy(rho0) - eos_.internal_energy(rho_[i]));
+      rho_[i] = rho0;
+    }
   }
+  work_[kSurfaceHold] += work;
 }
 
 void FluidModel::gather_gradient_correction() {
@@ -934,7 +995,10 @@ void FluidModel::settle() {
   time_ = 0.0;
   n_reflections_ = 0;  // the run's counters and timings start with the run
   t_search_ = t_force_ = 0.0;
+  for (double& w : work_) w = 0.0;  // the energy series too
+  dissipated_.clear();
   rho_eval_ = rho_;
+  vel_eval_ = vel_;
   grad_L_.clear();
   compute_rates(0.0);
 }
@@ -965,6 +1029,20 @@ void FluidModel::begin_step(double t, double dt) {
   enforce_walls(t + dt);
 }
 
+// The rates at t + dt see the velocity at t + dt, predicted with the last
+// rates: v(n+1/2) + dt/2 (a + f_ext / m). With v(n+1/2) itself the
+// continuity equation would lag the momentum equation by half a step, and
+// the pressure's work and the internal energy it changes would differ by
+// dt/2 m a . a, an energy source of first order in dt that the water's
+// pressure noise feeds on (docs/fluid.md, "The energy budget").
+void FluidModel::predict_velocity(double dt) {
+  const long n = static_cast<long>(pos_.size());
+  const double half = 0.5 * dt;
+  vel_eval_.resize(pos_.size());
+#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  for (long i = 0; i < n; ++i) vel_eval_[i] = vel_[i] + half * (acc_[i] + ext_force_[i] / mass_[i]);
+}
+
 void FluidModel::correct(std::size_t i, const Vec2& dx, const Vec2& dv) {
   SEICHE_CHECK(in_step_, "correct() must be called between begin_step and end_step");
   SEICHE_CHECK(i < pos_.size(), "particle index out of range");
@@ -982,8 +1060,9 @@ void FluidModel::end_step(double t, double dt) {
   SEICHE_CHECK(in_step_, "end_step called without begin_step");
   SEICHE_CHECK(dt == step_dt_, "end_step dt differs from begin_step dt");
   enforce_walls(t + dt);  // corrections may have moved particles
+  predict_velocity(dt);
   compute_rates(t + dt);
-  account_ghost_work(dt, false);
+  account_work(dt, false);
   const long n = static_cast<long>(pos_.size());
   const double half = 0.5 * dt;
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
@@ -999,12 +1078,56 @@ void FluidModel::end_step(double t, double dt) {
 }
 
 // The rates at t + dt kick the water over dt (half in this step, half in the
-// next), so their power counts for dt; a redone final pass replaces it.
-void FluidModel::account_ghost_work(double dt, bool redo) {
-  for (int c = 0; c < 2; ++c) {
-    if (redo) ghost_work_[c] -= ghost_work_step_[c];
-    ghost_work_step_[c] = dt * ghost_power_[c];
-    ghost_work_[c] += ghost_work_step_[c];
+// next), so their power counts for dt; a redone final pass replaces it. The
+// surface hold's work is not a rate: hold_surface_density() adds it.
+void FluidModel::account_work(double dt, bool redo) {
+  // A force held over the two half kicks of the step's end, from v(n+1/2)
+  // to v(n+3/2), does m a . v(n+1) dt of work: with the half-step velocity
+  // alone the sum would miss dt^2 / 2 sum m a_term . a, which the water's
+  // acoustic noise makes a drift of the budget.
+  const long n = static_cast<long>(pos_.size());
+  const double half = 0.5 * dt;
+  const int kinetic[3] = {kGhostKinetic, kViscosity, kImageKinetic};
+  for (std::size_t c = 0; c < term_acc_.size(); ++c) {
+    const std::vector<Vec2>& a = term_acc_[c];
+    double p = 0.0;
+#pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(+ : p)
+    for (long i = 0; i < n; ++i) {
+      if (a[i].x() == 0.0 && a[i].y() == 0.0) continue;
+      p += mass_[i] * a[i].dot(vel_[i] + half * (acc_[i] + ext_force_[i] / mass_[i]));
+    }
+    power_[kinetic[c]] = p;
+  }
+  if (params_.energy_terms) {
+    // The pressure between particles: its kinetic work (the full-step
+    // velocity) and the internal energy it changes (continuity, at the
+    // velocity the rates saw, predict_velocity) cancel pair by pair at one
+    // velocity; at these two they leave m a_p . (v(n+1) - v_rates).
+    const std::vector<Vec2>&ag = term_acc_[0], &av = term_acc_[1], &ai = term_acc_[2];
+    const Vec2 b = body_now_;
+    double p = 0.0;
+#pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(+ : p)
+    for (long i = 0; i < n; ++i) {
+      const Vec2 ap = acc_[i] - b - ag[i] - av[i] - ai[i];
+      p += mass_[i] * ap.dot(vel_[i] + half * (acc_[i] + ext_force_[i] / mass_[i]) - vel_eval_[i]);
+    }
+    power_[kPressureLag] = p;
+  }
+  for (int c = 0; c < kTerms; ++c) {
+    if (c == kSurfaceHold) continue;
+    if (redo) work_[c] -= work_step_[c];
+    work_step_[c] = dt * power_[c];
+    work_[c] += work_step_[c];
+  }
+  if (!params_.energy_terms) return;
+  dissipated_.resize(pos_.size(), 0.0);
+  // A redone pass has replaced the rates: take the step's again.
+  if (redo)
+    for (long i = 0; i < n; ++i) dissipated_[i] -= dissipation_step_[i];
+  dissipation_step_.resize(pos_.size());
+  for (long i = 0; i < n; ++i) {
+    dissipation_step_[i] = dt * dissipation_rate_[i];
+    dissipated_[i] += dissipation_step_[i];
   }
 }
 
@@ -1038,6 +1161,9 @@ void FluidModel::reorder_by_cell() {
   if (!grad_L_.empty()) apply(grad_L_);
   if (!grad_M_.empty()) apply(grad_M_);
   if (!shift_grad_.empty()) apply(shift_grad_);
+  if (!dissipated_.empty()) apply(dissipated_);
+  if (!dissipation_rate_.empty()) apply(dissipation_rate_);
+  if (!dissipation_step_.empty()) apply(dissipation_step_);
 }
 
 // ---------------------------------------------------------------------------

@@ -133,6 +133,7 @@ FluidParams read_fluid_params(const ConfigNode& s, const SceneCommon& common,
   if (n_particles * 1000.0 > memory_limit_bytes())
     s.fail("dx", "about " + fmt(n_particles) + " particles need " + memory_estimate_exceeds(n_particles * 1000.0));
 
+  p.energy_terms = s.boolean("energy_terms", false);
   p.settle_time = s.number("settle_time", 0.0, Range::closed(0.0, 100.0));
   if (auto pert = s.optional_child("perturbation")) {
     if (p.settle_time > 0.0)

@@ -123,11 +123,13 @@ void FluidModel::build_faces() {
 void FluidModel::place_ghosts() {
   ghost_x_.resize(ghost_sites_.size());
   ghost_v_.resize(ghost_sites_.size());
+  ghost_a_.resize(ghost_sites_.size());
   for (std::size_t g = 0; g < ghost_sites_.size(); ++g) {
     const GhostSite& site = ghost_sites_[g];
     const auto& bar = walls_[site.wall];
     ghost_x_[g] = bar.a + site.eta * (bar.b - bar.a) - site.depth * wall_normal_[site.wall];
     ghost_v_[g] = (1.0 - site.eta) * bar.va + site.eta * bar.vb;
+    ghost_a_[g] = (1.0 - site.eta) * bar.aa + site.eta * bar.ab;
   }
 }
 
@@ -221,6 +223,10 @@ void FluidModel::extrapolate_ghost_pressures() {
     const int cell = cell_of[order[k]];
     const double xg = s_x_[k], yg = s_y_[k];
     const int face = wall_face_[s_wall_[k]];
+    // Adami et al. 2012: P_g = sum_j (P_j + rho_j (b - a_g) . (x_g - x_j)) W_gj / sum_j W_gj,
+    // a_g the structure's acceleration at the ghost.
+    const Vec2& ag = all_acc_[order[k]];
+    const double gx = b.x() - ag.x(), gy = b.y() - ag.y();
     double num = 0.0, den = 0.0, vx = 0.0, vy = 0.0;
     grid_.for_each_in_block(cell % nx, cell / nx, [&](int j) {
       if (!s_real_[j]) return;
@@ -230,7 +236,7 @@ void FluidModel::extrapolate_ghost_pressures() {
       if (!ghost_visible(s_x_[j], s_y_[j], xg, yg, face, cell)) return;
       const double w = kernel_.value(std::sqrt(r2));
       const double rho_j = s_rho_[j];
-      num += (s_prho2_[j] * rho_j * rho_j + rho_j * (b.x() * dx + b.y() * dy)) * w;  // P_j + rho_j b . r
+      num += (s_prho2_[j] * rho_j * rho_j + rho_j * (gx * dx + gy * dy)) * w;  // P_j + rho_j (b - a_g) . r
       den += w;
       vx += s_vx_[j] * w;
       vy += s_vy_[j] * w;

@@ -118,6 +118,54 @@ TEST(Runs, StructureGhostsPassTheWallsWorkToTheWater) {
   EXPECT_NEAR(ghosts / wall, 1.0, 0.03);
 }
 
+// The water's energy budget closes (issue 17; docs/fluid.md, "The energy
+// budget"): beside a rigid plate moving at 2 Hz in a low-dissipation water,
+// the change of the water's mechanical energy is the sum of the terms'
+// work (ghosts, viscosity, density diffusion, tank images, surface hold,
+// contact, the pressure's time lag) within 1 % of their sizes, the
+// pressure's lag is below 2 % of the wall's work, and the particles'
+// dissipated_energy adds up to what the viscosity and the diffusion took.
+TEST(Runs, TheWatersEnergyBudgetCloses) {
+  const auto dir = scratch("energy_terms");
+  const auto out = dir / "out";
+  const auto r = run_config("rigid_plate_oscillating.yaml", out,
+                            "--set fluid.dx=0.006 --set time.end=0.3 --set output.timeseries_interval=0 "
+                            "--set output.snapshot_interval=0.3 --set fluid.energy_terms=true "
+                            "--set fluid.viscosity.alpha=0.02 --set fluid.viscosity.beta=0 --set fluid.xsph=0 "
+                            "--set fluid.density_diffusion.delta=0.1 --set fluid.free_surface=no_tension "
+                            "--set coupling.rigid_walls[0].motion.frequency=2.0 --set "
+                            "\"coupling.rigid_walls[0].motion.amplitude=[0.002,0]\"",
+                            dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string h5 = (out / "run.h5").string();
+  const auto energy = read_series(h5, "mechanical_energy_fluid");
+  ASSERT_GT(energy.size(), 10u);
+  double sum = 0.0, size = 0.0;
+  for (const char* term : {"work_ghosts_kinetic_fluid", "work_ghosts_internal_fluid", "work_viscosity_fluid",
+                           "work_density_diffusion_fluid", "work_images_kinetic_fluid", "work_images_internal_fluid",
+                           "work_surface_hold_fluid", "work_pressure_lag_fluid", "work_contact_fluid"}) {
+    const auto w = read_series(h5, term);
+    ASSERT_EQ(w.size(), energy.size()) << term;
+    std::printf("  %-30s %+.4e J/m\n", term, w.back() - w.front());
+    sum += w.back() - w.front();
+    size += std::abs(w.back() - w.front());
+  }
+  const double change = energy.back() - energy.front();
+  std::printf("0.3 s: the water's mechanical energy changes by %+.4e J/m, the terms' work %+.4e J/m\n", change, sum);
+  EXPECT_NEAR(change, sum, 0.01 * size);
+  const auto lag = read_series(h5, "work_pressure_lag_fluid");
+  const double wall = -read_series(h5, "work_pressure_structures").back();
+  EXPECT_GT(wall, 1e-3);
+  EXPECT_LT(std::abs(lag.back()), 0.02 * wall);
+  const auto lost = read_dataset(h5, "/fields/particles/000001/dissipated_energy");
+  ASSERT_FALSE(lost.empty());
+  double total = 0.0;
+  for (double e : lost) total += e;
+  const double taken = -(read_series(h5, "work_viscosity_fluid").back() + read_series(h5, "work_density_diffusion_fluid").back());
+  std::printf("the particles' dissipated_energy %.4e J/m, the viscosity's and diffusion's work %.4e J/m\n", total, taken);
+  EXPECT_NEAR(total, taken, 0.05 * std::abs(taken));
+}
+
 // A figure measured on a free motion is not made up from a forced one
 // (issue 14): a dry plate under a sine table motion to the end has no free
 // period or damping ratio, and /meta says why.

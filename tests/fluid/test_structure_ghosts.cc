@@ -77,6 +77,36 @@ TEST(FluidGhosts, BlockAtRestCarriesItsBuoyancy) {
   std::printf("  with mirror images: (%.4f, %.4f) N/m\n", total_load(mm).x(), total_load(mm).y());
 }
 
+// The ghosts continue the water's pressure with b - a, a the structure's
+// acceleration (Adami et al. 2012): beside a face that accelerates into the
+// water the ghosts' pressure rises with depth faster than hydrostatic, so
+// the water is pushed with the face and the face is held back. In the first
+// force pass beside a block in water at rest (the water has not moved yet)
+// the load changes against the acceleration, linearly, by about the same
+// amount per m/s^2 along x and y. Measured at dx = 3 mm: -0.107 and
+// -0.102 N/m per m/s^2 (a = (2, 3) m/s^2), the buoyancy unchanged at a = 0.
+TEST(FluidGhosts, AnAcceleratingBlockIsHeldBackByTheGhosts) {
+  FluidParams p = ftest::paper_tank(0.003);
+  const auto block = rectangle(0.135, 0.035, 0.03, 0.03);
+  auto load = [&](const Vec2& a) {
+    FluidModel m(p, ftest::paper_common(), {block});
+    auto barriers = outline_barriers(block);
+    for (auto& b : barriers) b.aa = b.ab = a;
+    m.set_barriers(barriers);
+    return total_load(m);
+  };
+  const Vec2 rest = load(Vec2::Zero()), a(2.0, 3.0);
+  const Vec2 once = load(a) - rest, twice = load(2.0 * a) - rest;
+  std::printf("block accelerating at (%.1f, %.1f) m/s^2, dx 3 mm: the load changes by (%.4f, %.4f) N/m, "
+              "(%.4f, %.4f) N/m per m/s^2; at twice a (%.4f, %.4f) N/m\n",
+              a.x(), a.y(), once.x(), once.y(), once.x() / a.x(), once.y() / a.y(), twice.x(), twice.y());
+  EXPECT_LT(once.x() / a.x(), -0.05);
+  EXPECT_LT(once.y() / a.y(), -0.05);
+  EXPECT_NEAR(once.x() / a.x(), once.y() / a.y(), 0.15 * std::abs(once.y() / a.y()));
+  EXPECT_NEAR(twice.x(), 2.0 * once.x(), 0.01 * std::abs(twice.x()));
+  EXPECT_NEAR(twice.y(), 2.0 * once.y(), 0.01 * std::abs(twice.y()));
+}
+
 // Water at rest next to the convex corners of a submerged block: after one
 // force pass the particles near the corners accelerate far less with ghosts
 // than with mirror images (whose corners are holes in the wall), and less

@@ -24,6 +24,7 @@ struct RigidMotion {
   double phase = 0.0;        ///< phi (rad)
   Vec2 displacement(double t) const;  ///< m
   Vec2 velocity(double t) const;      ///< m/s
+  Vec2 acceleration(double t) const;  ///< m/s^2
 };
 
 /// Counter-clockwise boundary nodes of a rectangle with lower-left corner
@@ -48,6 +49,7 @@ class RigidWall final : public Structure {
   Vec2 position_old(int node) const override { return reference_[node] + d_old_; }
   Vec2 position(int node) const override { return reference_[node] + d_new_; }
   Vec2 velocity(int) const override { return v_new_; }
+  Vec2 acceleration(int) const override { return a_new_; }
   void solve_step(double t, double dt, const std::vector<NodalLoad>& loads) override;
   void compliance(const std::vector<NodalLoad>& loads, std::vector<Vec2>& du) const override;
   void accept_step() override;
@@ -62,7 +64,7 @@ class RigidWall final : public Structure {
   std::vector<Vec2> reference_;  // boundary nodes at t = 0
   std::vector<BoundaryEdge> edges_;
   RigidMotion motion_;
-  Vec2 d_old_{0.0, 0.0}, d_new_{0.0, 0.0}, v_new_{0.0, 0.0};
+  Vec2 d_old_{0.0, 0.0}, d_new_{0.0, 0.0}, v_new_{0.0, 0.0}, a_new_{0.0, 0.0};
 };
 
 }  // namespace seiche::coupling

@@ -131,7 +131,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   void generate_particles(const std::vector<std::vector<Vec2>>& structures);
   void add_site(const Vec2& p, double top, double sx, double sy, const std::vector<std::vector<Vec2>>& structures,
                 double g);
-  void compute_rates(double t);  // neighbour search + force pass at pos_, vel_, rho_eval_
+  void compute_rates(double t);  // neighbour search + force pass at pos_, vel_eval_, rho_eval_
+  void predict_velocity(double dt);  // vel_eval_: the velocity at the step's end
   void build_neighbour_data(const std::vector<double>& rho_for_pressure, double t);
   template <bool kBarriers, int kVisc, KernelType kKernel>
   void force_loop();
@@ -207,7 +208,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   std::int64_t n_reflections_ = 0;
 
   // Real particles.
-  std::vector<Vec2> pos_, pos_old_, vel_, acc_, xsph_, ext_force_;
+  std::vector<Vec2> pos_, pos_old_, vel_, vel_eval_, acc_, xsph_, ext_force_;
   std::vector<double> mass_, rho_, rho_eval_, drho_, max_mu_;
   std::vector<int> ids_;
 
@@ -251,11 +252,27 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   // kinetic and its internal energy) in the last force pass, per thread
   // (padded to a cache line), and its integral over the steps: set beside
   // the structures' work, it shows what the boundary itself takes.
-  std::vector<double> ghost_power_buffer_;
-  double ghost_power_[2] = {0.0, 0.0};
-  double ghost_work_[2] = {0.0, 0.0};
-  double ghost_work_step_[2] = {0.0, 0.0};
-  void account_ghost_work(double dt, bool redo);
+  // With fluid.energy_terms the same for the other terms (EnergyTerm), and
+  // each particle's dissipation rate (its half of its pairs' viscous and
+  // diffusive power) and its integral, the snapshot field.
+  enum EnergyTerm {
+    kGhostKinetic,
+    kGhostInternal,
+    kViscosity,
+    kDiffusion,
+    kImageKinetic,
+    kImageInternal,
+    kSurfaceHold,
+    kPressureLag,
+    kTerms
+  };
+  std::vector<double> power_buffer_;
+  double power_[kTerms] = {};
+  double work_[kTerms] = {};
+  double work_step_[kTerms] = {};
+  std::vector<double> dissipation_rate_, dissipation_step_, dissipated_;
+  std::vector<std::vector<Vec2>> term_acc_;  // ghosts' [, viscosity's, images'] share of acc_
+  void account_work(double dt, bool redo);
 
   // Ghost boundary: each wall's face (a chain of edges between corners), each
   // barrier's (tank mirror copies keep their source's), the faces meeting
@@ -271,7 +288,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
     double volume;  // area it stands for (m^2 per m)
   };
   std::vector<GhostSite> ghost_sites_;
-  std::vector<Vec2> ghost_x_, ghost_v_;
+  std::vector<Vec2> ghost_x_, ghost_v_, ghost_a_;
+  std::vector<Vec2> all_acc_;  // per entry of all_x_: a ghost's structure acceleration (else 0)
   std::size_t faces_for_walls_ = 0;  // walls_.size() the faces were built for
   std::vector<int> ghost_packed_;     // packed indices of ghost entries
   std::vector<double> all_m_;         // mass of each entry (ghosts: volume until extrapolated)

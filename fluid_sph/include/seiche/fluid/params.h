@@ -124,6 +124,12 @@ struct FluidParams {
   /// kernels push the particles onto the faces, docs/coupler.md).
   enum class StructureBoundary { mirror, ghost, none };
   StructureBoundary structure_boundary = StructureBoundary::ghost;
+  /// The water's energy budget by term (docs/fluid.md, "The energy budget"):
+  /// the work of the artificial viscosity and of the density diffusion between
+  /// particles, of the tank's images and of the no-tension surface hold, as
+  /// time series beside the ghosts' work, and each particle's own share of the
+  /// dissipation as a snapshot field. Off by default: it costs force-pass work.
+  bool energy_terms = false;
 };
 
 /// Reads and validates the `fluid:` section (InputError with YAML path and line).
