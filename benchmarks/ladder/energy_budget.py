@@ -76,6 +76,8 @@ def dissipation_map(run, t0, t1, near, out):
         sel = d < r
         print(f"  within {100 * r:.0f} cm of ({near[0]:g}, {near[1]:g}): {e[sel].sum():.4e} J/m "
               f"({100 * e[sel].sum() / e.sum():.0f} %, {sel.sum()} of {len(e)} particles)")
+    if "fluid_mass" not in run.results:
+        sys.exit(f"{run.path}: no /meta/fluid_mass (the run has not finished)")
     area = run.results["fluid_mass"][0] / 1000.0 / len(e)  # a particle's, at rho0 = 1000 kg/m^3
     fig, ax = plt.subplots(figsize=(10, 4))
     per_area = e / area
@@ -100,6 +102,8 @@ def main():
     ap.add_argument("--near", default="0.15,0.08")
     args = ap.parse_args()
     run = Run(args.run)
+    if args.t1 > run.time[-1] + 1e-9:
+        sys.exit(f"{run.path}: --t1 {args.t1:g} s is past the last row ({run.time[-1]:g} s)")
     budget(run, args.t0, args.t1)
     if args.map:
         dissipation_map(run, args.t0, args.t1, [float(v) for v in args.near.split(",")], args.map)

@@ -183,7 +183,7 @@ void FluidModel::record(TimeSeriesSink& out) const {
   if (params_.structure_boundary == FluidParams::StructureBoundary::ghost && !walls_.empty()) {
     // The structure ghosts' work on the water, kinetic and internal: against
     // the structures' work through their loads (work_pressure_structures), what
-    // the boundary takes or gives (docs/fluid.md, "The ghost boundary's energy").
+    // the boundary takes or gives (docs/fluid.md, "The energy budget").
     out.put("work_ghosts_kinetic_fluid", "J/m", work_[kGhostKinetic]);
     out.put("work_ghosts_internal_fluid", "J/m", work_[kGhostInternal]);
   }

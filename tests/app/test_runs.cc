@@ -94,7 +94,7 @@ TEST(Runs, ExportWritesCsvAndVtkEqualToTheRun) {
 // The structure ghosts' work on the water (issue 17): while a rigid wall
 // starts moving from rest, what it does on the water through its loads
 // (work_pressure_structures) is what its ghost pairs give the water, kinetic
-// plus internal, within 3 % (docs/fluid.md, "The ghost boundary's energy").
+// plus internal, within 3 % (docs/fluid.md, "The energy budget").
 TEST(Runs, StructureGhostsPassTheWallsWorkToTheWater) {
   const auto dir = scratch("ghost_work");
   const auto out = dir / "out";
