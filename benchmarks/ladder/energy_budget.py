@@ -26,7 +26,8 @@ from seiche_results import Run  # noqa: E402
 TERMS = [
     "work_ghosts_kinetic_fluid", "work_ghosts_internal_fluid", "work_viscosity_fluid",
     "work_density_diffusion_fluid", "work_images_kinetic_fluid", "work_images_internal_fluid",
-    "work_surface_hold_fluid", "work_pressure_lag_fluid", "work_contact_fluid",
+    "work_surface_hold_fluid", "work_pressure_lag_fluid", "work_contact_fluid", "work_table_fluid",
+    "work_shifting_fluid",
 ]
 
 

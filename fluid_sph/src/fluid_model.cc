@@ -547,8 +547,8 @@ void FluidModel::force_loop() {
   const std::size_t n_walls = wall_loads_.size();
   const bool wall_images = kBarriers && n_walls > 0;
   if (wall_images) wall_buffer_.assign(2 * n_walls * static_cast<std::size_t>(n_threads_), Vec2::Zero());
-  constexpr int kPad = 8;  // doubles per thread: one cache line
-  static_assert(kTerms <= kPad, "energy terms: one cache line per thread");
+  constexpr int kPad = 16;  // doubles per thread: two cache lines
+  static_assert(kTerms <= kPad, "energy terms: one padded block per thread");
   power_buffer_.assign(kPad * static_cast<std::size_t>(n_threads_), 0.0);
   const bool budget = params_.energy_terms;
   if (budget) dissipation_rate_.assign(pos_.size(), 0.0);
@@ -938,7 +938,9 @@ void FluidModel::shift_particles(double dt) {
   if (shift_grad_.size() != pos_.size() || grad_M_.size() != pos_.size()) return;
   const long n = static_cast<long>(pos_.size());
   const double D = 4.0 * 0.1 * eos_.c0 * kernel_.h * dt;
-#pragma omp parallel for num_threads(n_threads_) schedule(static)
+  const Vec2 gravity = body_.gravity;
+  double work = 0.0;  // the potential energy the shifts change (fluid.energy_terms)
+#pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(+ : work)
   for (long i = 0; i < n; ++i) {
     const std::array<double, 4>& g = shift_grad_[i];
     Vec2 d(-D * g[0], -D * g[1]);
@@ -949,7 +951,9 @@ void FluidModel::shift_particles(double dt) {
       d = n2 > 0.0 ? Vec2(d - (d.dot(nrm) / n2) * nrm) : Vec2::Zero();
     }
     pos_[i] += d;
+    work -= mass_[i] * gravity.dot(d);
   }
+  work_[kShifting] += work;
 }
 
 // ---------------------------------------------------------------------------
@@ -1079,7 +1083,7 @@ void FluidModel::end_step(double t, double dt) {
 
 // The rates at t + dt kick the water over dt (half in this step, half in the
 // next), so their power counts for dt; a redone final pass replaces it. The
-// surface hold's work is not a rate: hold_surface_density() adds it.
+// surface hold's and the shifting's work are not rates: they add their own.
 void FluidModel::account_work(double dt, bool redo) {
   // A force held over the two half kicks of the step's end, from v(n+1/2)
   // to v(n+3/2), does m a . v(n+1) dt of work: with the half-step velocity
@@ -1114,7 +1118,7 @@ void FluidModel::account_work(double dt, bool redo) {
     power_[kPressureLag] = p;
   }
   for (int c = 0; c < kTerms; ++c) {
-    if (c == kSurfaceHold) continue;
+    if (c == kSurfaceHold || c == kShifting) continue;
     if (redo) work_[c] -= work_step_[c];
     work_step_[c] = dt * power_[c];
     work_[c] += work_step_[c];

@@ -264,6 +264,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
     kImageInternal,
     kSurfaceHold,
     kPressureLag,
+    kShifting,
     kTerms
   };
   std::vector<double> power_buffer_;
