@@ -246,10 +246,15 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   all_rho_.resize(n);
   all_src_.resize(n);
   const long n_real = static_cast<long>(n);
+  // The velocity the rates see (predict_velocity): predicted here, or as stored.
+  const double ph = predict_half_;
+  predict_half_ = 0.0;
+  vel_eval_.resize(n);
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
   for (long i = 0; i < n_real; ++i) {
     all_x_[i] = pos_[i].x();
     all_y_[i] = pos_[i].y();
+    if (ph > 0.0) vel_eval_[i] = vel_[i] + ph * (acc_[i] + ext_force_[i] / mass_[i]);
     all_vx_[i] = vel_eval_[i].x();
     all_vy_[i] = vel_eval_[i].y();
     all_rho_[i] = rho_for_pressure[i];
@@ -497,7 +502,7 @@ bool FluidModel::pair_allowed(double xi, double yi, int cell, int k) const {
 // the same particle. Within a band the sweep is row-major, as the packing.
 // kVisc: 0 = Monaghan artificial viscosity, 1 = laminar viscosity; kKernel:
 // fluid.kernel (kernel.h).
-template <bool kBarriers, int kVisc, KernelType kKernel>
+template <bool kBarriers, int kVisc, KernelType kKernel, bool kBudget>
 void FluidModel::force_loop() {
   const long n = static_cast<long>(pos_.size());
   const Kernel2D K = kernel_;
@@ -550,15 +555,16 @@ void FluidModel::force_loop() {
   constexpr int kPad = 16;  // doubles per thread: two cache lines
   static_assert(kTerms <= kPad, "energy terms: one padded block per thread");
   power_buffer_.assign(kPad * static_cast<std::size_t>(n_threads_), 0.0);
-  const bool budget = params_.energy_terms;
+  constexpr bool budget = kBudget;  // fluid.energy_terms
   if (budget) dissipation_rate_.assign(pos_.size(), 0.0);
   double* diss_out = budget ? dissipation_rate_.data() : nullptr;
   // The accelerations by term whose kinetic work is summed with the step's
   // full velocity afterwards (account_work): the ghosts', and with the budget
   // the viscosity's (between particles) and the images'.
-  term_acc_.assign(budget ? 3 : 1, std::vector<Vec2>());
-  for (auto& a : term_acc_) a.assign(pos_.size(), Vec2::Zero());
-  Vec2* acc_ghost = term_acc_[0].data();
+  // Kept between passes (sized once); only with ghosts or the budget.
+  term_acc_.resize(budget ? 3 : wall_images ? 1 : 0);
+  for (auto& a : term_acc_) a.resize(pos_.size());
+  Vec2* acc_ghost = term_acc_.empty() ? nullptr : term_acc_[0].data();
   Vec2* acc_visc = budget ? term_acc_[1].data() : nullptr;
   Vec2* acc_image = budget ? term_acc_[2].data() : nullptr;
 
@@ -570,6 +576,8 @@ void FluidModel::force_loop() {
     for (long i = 0; i < n; ++i) {
       acc[i].setZero();
       xsph[i].setZero();
+      if (acc_ghost) acc_ghost[i].setZero();
+      if (budget) acc_visc[i].setZero(), acc_image[i].setZero();
       drho_out[i] = 0.0;
       mu_out[i] = 0.0;
       if (moment) moment[i] = {0.0, 0.0, 0.0};
@@ -775,7 +783,7 @@ void FluidModel::force_loop() {
                 moment[i][2] += myy;
               }
               drho_out[i] += drho;
-              acc_ghost[i] += Vec2(agx, agy);
+              if (acc_ghost) acc_ghost[i] += Vec2(agx, agy);
               if (budget) {
                 diss_out[i] += diss;
                 acc_visc[i] += Vec2(avx, avy);
@@ -807,8 +815,13 @@ void FluidModel::force_loop() {
 
 template <KernelType kKernel>
 void FluidModel::force_loop_for(bool laminar) {
-  if (any_barrier_) laminar ? force_loop<true, 1, kKernel>() : force_loop<true, 0, kKernel>();
-  else laminar ? force_loop<false, 1, kKernel>() : force_loop<false, 0, kKernel>();
+  if (params_.energy_terms) {
+    if (any_barrier_) laminar ? force_loop<true, 1, kKernel, true>() : force_loop<true, 0, kKernel, true>();
+    else laminar ? force_loop<false, 1, kKernel, true>() : force_loop<false, 0, kKernel, true>();
+  } else {
+    if (any_barrier_) laminar ? force_loop<true, 1, kKernel, false>() : force_loop<true, 0, kKernel, false>();
+    else laminar ? force_loop<false, 1, kKernel, false>() : force_loop<false, 0, kKernel, false>();
+  }
 }
 
 void FluidModel::compute_rates(double t) {
@@ -1039,13 +1052,7 @@ void FluidModel::begin_step(double t, double dt) {
 // the pressure's work and the internal energy it changes would differ by
 // dt/2 m a . a, an energy source of first order in dt that the water's
 // pressure noise feeds on (docs/fluid.md, "The energy budget").
-void FluidModel::predict_velocity(double dt) {
-  const long n = static_cast<long>(pos_.size());
-  const double half = 0.5 * dt;
-  vel_eval_.resize(pos_.size());
-#pragma omp parallel for num_threads(n_threads_) schedule(static)
-  for (long i = 0; i < n; ++i) vel_eval_[i] = vel_[i] + half * (acc_[i] + ext_force_[i] / mass_[i]);
-}
+void FluidModel::predict_velocity(double dt) { predict_half_ = 0.5 * dt; }  // the next neighbour search predicts
 
 void FluidModel::correct(std::size_t i, const Vec2& dx, const Vec2& dv) {
   SEICHE_CHECK(in_step_, "correct() must be called between begin_step and end_step");

@@ -133,8 +133,9 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
                 double g);
   void compute_rates(double t);  // neighbour search + force pass at pos_, vel_eval_, rho_eval_
   void predict_velocity(double dt);  // vel_eval_: the velocity at the step's end
+  double predict_half_ = 0.0;        // > 0: the next search predicts vel_eval_ over it (s)
   void build_neighbour_data(const std::vector<double>& rho_for_pressure, double t);
-  template <bool kBarriers, int kVisc, KernelType kKernel>
+  template <bool kBarriers, int kVisc, KernelType kKernel, bool kBudget>
   void force_loop();
   template <KernelType kKernel>
   void force_loop_for(bool laminar);  // the force_loop for the barriers and viscosity model
