@@ -64,7 +64,6 @@ class LumpedPlate final : public Structure {
   Vec2 position_old(int q) const override { return ref_[q] + u_old_[q]; }
   Vec2 position(int q) const override { return ref_[q] + u_new_[q]; }
   Vec2 velocity(int q) const override { return v_new_[q]; }
-  Vec2 acceleration(int q) const override { return (v_new_[q] - v_old_[q]) / dt_; }  // over the step
   void solve_step(double, double dt, const std::vector<NodalLoad>& loads) override {
     dt_ = dt;
     std::vector<Vec2> f(ref_.size(), Vec2::Zero());

@@ -27,12 +27,16 @@ TERMS = [
     "work_ghosts_kinetic_fluid", "work_ghosts_internal_fluid", "work_viscosity_fluid",
     "work_density_diffusion_fluid", "work_images_kinetic_fluid", "work_images_internal_fluid",
     "work_surface_hold_fluid", "work_pressure_lag_fluid", "work_contact_fluid", "work_table_fluid",
-    "work_shifting_fluid",
+    "work_shifting_fluid", "work_xsph_fluid",
 ]
 
 
 def change(run, name, t0, t1):
-    t, y = run.get(name)
+    """The series' change over [t0, t1], 0 when the run did not write it."""
+    got = run.get(name)
+    if got is None:
+        return 0.0
+    t, y = got
     return np.interp(t1, t, y) - np.interp(t0, t, y)
 
 
@@ -43,6 +47,9 @@ def budget(run, t0, t1):
     print(f"[{t0:g}, {t1:g}] s: the water's mechanical energy changes by {total:+.4e} J/m ({parts})")
     s = 0.0
     for n in TERMS:
+        if run.get(n) is None:
+            print(f"  {n:32s} (not written)")
+            continue
         w = change(run, n, t0, t1)
         s += w
         print(f"  {n:32s} {w:+.4e} J/m")

@@ -81,8 +81,8 @@ void CoupledModel::set_barriers() {
       b.b = s->position(e.b);
       b.va = s->velocity(e.a);
       b.vb = s->velocity(e.b);
-      b.aa = s->acceleration(e.a);
-      b.ab = s->acceleration(e.b);
+      b.aa = s->prescribed_acceleration(e.a);
+      b.ab = s->prescribed_acceleration(e.b);
       b.structure = static_cast<int>(k);
       barriers.push_back(b);
       barrier_owner_.push_back({static_cast<int>(k), e.a, e.b});

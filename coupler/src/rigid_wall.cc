@@ -45,6 +45,9 @@ RigidWall::RigidWall(std::string name, std::vector<Vec2> vertices, RigidMotion m
   }
   const int n = static_cast<int>(reference_.size());
   for (int k = 0; k < n; ++k) edges_.push_back({k, (k + 1) % n});
+  // The state at t = 0, which the water's first force pass sees.
+  v_new_ = motion_.velocity(0.0);
+  a_new_ = motion_.acceleration(0.0);
 }
 
 std::vector<Vec2> RigidWall::rectangle(const Vec2& corner, const Vec2& size, double angle) {

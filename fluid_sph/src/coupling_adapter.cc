@@ -120,7 +120,7 @@ bool FluidModel::redo_final_pass(double t, double dt) {
   if (params_.shepard_every > 0 && n_steps_ % params_.shepard_every == 0) return false;
   const long n = static_cast<long>(pos_.size());
   const double half = 0.5 * dt;
-  // The rates see the half-step velocity (with the corrections), as in end_step.
+  // The final kick is taken back; the rates see the velocity end_step predicted.
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
   for (long i = 0; i < n; ++i) {
     vel_[i] -= half * (acc_[i] + ext_force_[i] / mass_[i]);

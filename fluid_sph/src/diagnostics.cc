@@ -196,6 +196,7 @@ void FluidModel::record(TimeSeriesSink& out) const {
     out.put("work_surface_hold_fluid", "J/m", work_[kSurfaceHold]);
     out.put("work_pressure_lag_fluid", "J/m", work_[kPressureLag]);
     out.put("work_shifting_fluid", "J/m", work_[kShifting]);
+    out.put("work_xsph_fluid", "J/m", work_[kXsph]);
     out.put("potential_energy_fluid", "J/m", potential_energy());
     out.put("internal_energy_fluid", "J/m", internal_energy());
   }

@@ -726,7 +726,7 @@ void FluidModel::force_loop() {
                       acc_visc[ssrc[k]] += Vec2(mi * gvx, mi * gvy);
                       const double pd = mi * mj * dd * (sp[k] / rhoi - pi_ / rhoj);
                       my_power[kDiffusion] += pd;
-                      // The pair's dissipation, half to each (half-step velocities).
+                      // The pair's dissipation, half to each (at the rates' velocity, vel_eval_).
                       const double lost = 0.5 * (mi * mj * (visc * cont - fv * (dvx * dvx + dvy * dvy)) - pd);
                       diss += lost;
                       diss_out[ssrc[k]] += lost;
@@ -1040,6 +1040,13 @@ void FluidModel::begin_step(double t, double dt) {
     pos_[i] += dt * (vel_[i] + xsph_[i]);
     ext_force_[i].setZero();
   }
+  if (params_.energy_terms && params_.xsph > 0.0) {
+    // XSPH moves a particle off its velocity: the potential energy it changes.
+    double work = 0.0;
+#pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(+ : work)
+    for (long i = 0; i < n; ++i) work -= mass_[i] * body_.gravity.dot(dt * xsph_[i]);
+    work_[kXsph] += work;
+  }
   if (params_.shifting == FluidParams::Shifting::fickian) shift_particles(dt);
   in_step_ = true;
   step_dt_ = dt;
@@ -1090,7 +1097,7 @@ void FluidModel::end_step(double t, double dt) {
 
 // The rates at t + dt kick the water over dt (half in this step, half in the
 // next), so their power counts for dt; a redone final pass replaces it. The
-// surface hold's and the shifting's work are not rates: they add their own.
+// surface hold's, the shifting's and XSPH's work are not rates: they add their own.
 void FluidModel::account_work(double dt, bool redo) {
   // A force held over the two half kicks of the step's end, from v(n+1/2)
   // to v(n+3/2), does m a . v(n+1) dt of work: with the half-step velocity
@@ -1125,7 +1132,7 @@ void FluidModel::account_work(double dt, bool redo) {
     power_[kPressureLag] = p;
   }
   for (int c = 0; c < kTerms; ++c) {
-    if (c == kSurfaceHold || c == kShifting) continue;
+    if (c == kSurfaceHold || c == kShifting || c == kXsph) continue;
     if (redo) work_[c] -= work_step_[c];
     work_step_[c] = dt * power_[c];
     work_[c] += work_step_[c];

@@ -59,12 +59,6 @@ Vec2 PlateSystem::velocity(int node) const {
   return node_value(m, m.trial_valid ? m.v_trial : m.v, nd);
 }
 
-Vec2 PlateSystem::acceleration(int node) const {
-  const Impl& m = *impl_;
-  const int nd = m.boundary_nodes.at(node);
-  return node_value(m, m.trial_valid ? m.a_trial : m.a, nd);
-}
-
 void PlateSystem::solve_step(double t, double dt, const std::vector<coupling::NodalLoad>& loads) {
   Impl& m = *impl_;
   if (loads.empty()) {

@@ -144,7 +144,7 @@ TEST(Runs, TheWatersEnergyBudgetCloses) {
   for (const char* term : {"work_ghosts_kinetic_fluid", "work_ghosts_internal_fluid", "work_viscosity_fluid",
                            "work_density_diffusion_fluid", "work_images_kinetic_fluid", "work_images_internal_fluid",
                            "work_surface_hold_fluid", "work_pressure_lag_fluid", "work_shifting_fluid",
-                           "work_contact_fluid", "work_table_fluid"}) {
+                           "work_xsph_fluid", "work_contact_fluid", "work_table_fluid"}) {
     const auto w = read_series(h5, term);
     ASSERT_EQ(w.size(), energy.size()) << term;
     std::printf("  %-30s %+.4e J/m\n", term, w.back() - w.front());

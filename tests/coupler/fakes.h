@@ -129,7 +129,6 @@ class ScriptedStructure final : public Structure {
   Vec2 position_old(int k) const override { return x_old[k]; }
   Vec2 position(int k) const override { return x_new[k]; }
   Vec2 velocity(int) const override { return Vec2::Zero(); }
-  Vec2 acceleration(int) const override { return Vec2::Zero(); }
   void solve_step(double, double, const std::vector<NodalLoad>&) override {}
   void compliance(const std::vector<NodalLoad>&, std::vector<Vec2>& du) const override {
     du.assign(x_new.size(), Vec2::Zero());
@@ -169,7 +168,6 @@ class SpringStructure final : public Structure {
   Vec2 position_old(int k) const override { return reference[k] + u_old.segment<2>(2 * k); }
   Vec2 position(int k) const override { return reference[k] + u_new.segment<2>(2 * k); }
   Vec2 velocity(int) const override { return Vec2::Zero(); }
-  Vec2 acceleration(int) const override { return Vec2::Zero(); }  // quasi-static
   void solve_step(double, double, const std::vector<NodalLoad>& loads) override {
     u_new = K.ldlt().solve(to_vector(loads));
     last_loads = loads;

@@ -57,9 +57,16 @@ class Structure {
   virtual Vec2 position(int node) const = 0;
   /// Velocity of the current trial state (m/s).
   virtual Vec2 velocity(int node) const = 0;
-  /// Acceleration of the current trial state (m/s^2): the water's boundary
-  /// continues its pressure into the structure with it (dp/dn = rho (b - a) . n).
-  virtual Vec2 acceleration(int node) const = 0;
+  /// Acceleration of a structure whose motion is prescribed (m/s^2): the
+  /// water's boundary continues its pressure into the structure with it
+  /// (dp/dn = rho (b - a) . n). Zero for a structure that responds to its
+  /// loads: its own trial acceleration, given explicitly to the water, feeds
+  /// the water's added mass back to it within the step (docs/coupler.md,
+  /// "Ghosts": a released plate rings with step-to-step noise).
+  virtual Vec2 prescribed_acceleration(int node) const {
+    (void)node;
+    return Vec2::Zero();
+  }
 
   // --- one step ---
   /// Advance from the accepted state at t to a trial state at t + dt, with the
@@ -99,8 +106,8 @@ struct Barrier {
   Vec2 b;
   Vec2 va{0.0, 0.0};  ///< velocity of end a (m/s)
   Vec2 vb{0.0, 0.0};  ///< velocity of end b (m/s)
-  Vec2 aa{0.0, 0.0};  ///< acceleration of end a (m/s^2)
-  Vec2 ab{0.0, 0.0};  ///< acceleration of end b (m/s^2)
+  Vec2 aa{0.0, 0.0};  ///< prescribed acceleration of end a (m/s^2)
+  Vec2 ab{0.0, 0.0};  ///< prescribed acceleration of end b (m/s^2)
   int structure = 0;  ///< which structure the edge belongs to (edges of one structure form one closed outline)
 };
 

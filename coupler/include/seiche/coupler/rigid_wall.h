@@ -49,7 +49,7 @@ class RigidWall final : public Structure {
   Vec2 position_old(int node) const override { return reference_[node] + d_old_; }
   Vec2 position(int node) const override { return reference_[node] + d_new_; }
   Vec2 velocity(int) const override { return v_new_; }
-  Vec2 acceleration(int) const override { return a_new_; }
+  Vec2 prescribed_acceleration(int) const override { return a_new_; }
   void solve_step(double t, double dt, const std::vector<NodalLoad>& loads) override;
   void compliance(const std::vector<NodalLoad>& loads, std::vector<Vec2>& du) const override;
   void accept_step() override;

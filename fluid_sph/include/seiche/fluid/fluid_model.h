@@ -266,6 +266,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
     kSurfaceHold,
     kPressureLag,
     kShifting,
+    kXsph,
     kTerms
   };
   std::vector<double> power_buffer_;
