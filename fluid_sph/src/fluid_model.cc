@@ -1105,6 +1105,7 @@ void FluidModel::account_work(double dt, bool redo) {
   // acoustic noise makes a drift of the budget.
   const long n = static_cast<long>(pos_.size());
   const double half = 0.5 * dt;
+  auto v_full = [&](long i) { return Vec2(vel_[i] + half * (acc_[i] + ext_force_[i] / mass_[i])); };
   const int kinetic[3] = {kGhostKinetic, kViscosity, kImageKinetic};
   for (std::size_t c = 0; c < term_acc_.size(); ++c) {
     const std::vector<Vec2>& a = term_acc_[c];
@@ -1112,7 +1113,7 @@ void FluidModel::account_work(double dt, bool redo) {
 #pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(+ : p)
     for (long i = 0; i < n; ++i) {
       if (a[i].x() == 0.0 && a[i].y() == 0.0) continue;
-      p += mass_[i] * a[i].dot(vel_[i] + half * (acc_[i] + ext_force_[i] / mass_[i]));
+      p += mass_[i] * a[i].dot(v_full(i));
     }
     power_[kinetic[c]] = p;
   }
@@ -1127,7 +1128,7 @@ void FluidModel::account_work(double dt, bool redo) {
 #pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(+ : p)
     for (long i = 0; i < n; ++i) {
       const Vec2 ap = acc_[i] - b - ag[i] - av[i] - ai[i];
-      p += mass_[i] * ap.dot(vel_[i] + half * (acc_[i] + ext_force_[i] / mass_[i]) - vel_eval_[i]);
+      p += mass_[i] * ap.dot(v_full(i) - vel_eval_[i]);
     }
     power_[kPressureLag] = p;
   }

@@ -21,6 +21,17 @@ std::vector<double> read_series(const std::string& file, const std::string& name
   return read_dataset(file, "/timeseries/" + name);
 }
 
+// The rigid plate of configs/rigid_plate_oscillating.yaml moved at 2 Hz,
+// 2 mm, for 0.3 s at dx = 6 mm, every step a row, with `extra` settings.
+Result run_rigid_plate_2hz(const std::filesystem::path& dir, const std::string& extra) {
+  return run_config("rigid_plate_oscillating.yaml", dir / "out",
+                    "--set fluid.dx=0.006 --set time.end=0.3 --set output.timeseries_interval=0 --set "
+                    "coupling.rigid_walls[0].motion.frequency=2.0 --set "
+                    "\"coupling.rigid_walls[0].motion.amplitude=[0.002,0]\" " +
+                        extra,
+                    dir);
+}
+
 }  // namespace
 
 TEST(Runs, DryVibrationWritesTipHistoryAndSnapshots) {
@@ -98,11 +109,7 @@ TEST(Runs, ExportWritesCsvAndVtkEqualToTheRun) {
 TEST(Runs, StructureGhostsPassTheWallsWorkToTheWater) {
   const auto dir = scratch("ghost_work");
   const auto out = dir / "out";
-  const auto r = run_config("rigid_plate_oscillating.yaml", out,
-                            "--set fluid.dx=0.006 --set time.end=0.3 --set output.timeseries_interval=0 --set "
-                            "coupling.rigid_walls[0].motion.frequency=2.0 --set "
-                            "\"coupling.rigid_walls[0].motion.amplitude=[0.002,0]\"",
-                            dir);
+  const auto r = run_rigid_plate_2hz(dir, "");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string h5 = (out / "run.h5").string();
   const auto structures = read_series(h5, "work_pressure_structures");
@@ -128,14 +135,10 @@ TEST(Runs, StructureGhostsPassTheWallsWorkToTheWater) {
 TEST(Runs, TheWatersEnergyBudgetCloses) {
   const auto dir = scratch("energy_terms");
   const auto out = dir / "out";
-  const auto r = run_config("rigid_plate_oscillating.yaml", out,
-                            "--set fluid.dx=0.006 --set time.end=0.3 --set output.timeseries_interval=0 "
-                            "--set output.snapshot_interval=0.3 --set fluid.energy_terms=true "
-                            "--set fluid.viscosity.alpha=0.02 --set fluid.viscosity.beta=0 --set fluid.xsph=0 "
-                            "--set fluid.density_diffusion.delta=0.1 --set fluid.free_surface=no_tension "
-                            "--set coupling.rigid_walls[0].motion.frequency=2.0 --set "
-                            "\"coupling.rigid_walls[0].motion.amplitude=[0.002,0]\"",
-                            dir);
+  const auto r = run_rigid_plate_2hz(dir,
+                                     "--set output.snapshot_interval=0.3 --set fluid.energy_terms=true "
+                                     "--set fluid.viscosity.alpha=0.02 --set fluid.viscosity.beta=0 --set fluid.xsph=0 "
+                                     "--set fluid.density_diffusion.delta=0.1 --set fluid.free_surface=no_tension");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string h5 = (out / "run.h5").string();
   const auto energy = read_series(h5, "mechanical_energy_fluid");
