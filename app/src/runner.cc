@@ -57,8 +57,9 @@ class Progress {
     last_step_ = step;
     last_t_ = t;
   }
-  void done() {
+  void done() {  // ends the progress line; once
     if (!quiet_ && printed_ && tty_) std::cerr << "\n";
+    printed_ = false;
   }
 
  private:
@@ -226,7 +227,42 @@ void run_scene(Scene& scene, const RunOptions& options) {
   };
 
   Progress progress(t_end, options.quiet);
-  try {
+  // A failure marks the run failed in /meta, flushes, and leaves as a
+  // RunError (what, where, when); a failure in the time loop also puts what
+  // the end-of-run analysis can say about the rows so far. A full disk may
+  // refuse these writes too; the run's own error is the one to report.
+  const auto record_failure = [&](const std::string& what, bool analyse) {
+    progress.done();
+    try {
+      writer.put_text("status", "failed: " + what);
+      writer.flush();
+    } catch (const RunError&) {
+    }
+    if (!analyse) return;
+    try {
+      ReportingMeta meta(writer);
+      model.finish(meta, writer.times(), writer.series());
+    } catch (...) {
+    }
+  };
+  // Runs one phase of the run; anything it throws, not only RunError, fails
+  // the run that way (a library's std::exception names no place or time: the
+  // phase and the step give them).
+  const auto guarded = [&](const char* phase, bool in_loop, const auto& body) {
+    try {
+      body();
+    } catch (const RunError& e) {
+      record_failure(e.what(), in_loop);
+      throw;
+    } catch (const std::exception& e) {
+      const std::string where = std::string(phase) + (in_loop ? ", step " + std::to_string(step + 1)
+                                                                : ", after step " + std::to_string(step));
+      const RunError error(std::string("unexpected error: ") + e.what(), where, t);
+      record_failure(error.what(), in_loop);
+      throw error;
+    }
+  };
+  guarded("time loop", true, [&] {
     model.start();  // settles the water (fluid.settle_time) before the first row
     maybe_output(false);
     while (t < t_end - eps && !signals.received()) {
@@ -240,40 +276,33 @@ void run_scene(Scene& scene, const RunOptions& options) {
       maybe_output(t >= t_end - eps);
       progress.update(t, step);
     }
-  } catch (const RunError& e) {
-    progress.done();
-    try {  // a full disk may refuse these too; the run's own error is the one to report
-      writer.put_text("status", std::string("failed: ") + e.what());
-      writer.flush();
-    } catch (const RunError&) {
-    }
-    try {
-      ReportingMeta meta(writer);
-      model.finish(meta, writer.times(), writer.series());
-    } catch (...) {
-    }
-    throw;
-  }
+  });
   const int stop_signal = signals.received();  // one arriving after the loop does not relabel a finished run
   progress.update(t, step, true);
   progress.done();
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  writer.put("n_steps", static_cast<double>(step), "1");
-  writer.put("wall_time_loop_s", wall, "s");
-  writer.put("wall_seconds_per_simulated_second", t > 0.0 ? wall / t : 0.0, "1");
-  ReportingMeta meta(writer);
-  model.finish(meta, writer.times(), writer.series());
+  guarded("end-of-run analysis", false, [&] {
+    writer.put("n_steps", static_cast<double>(step), "1");
+    writer.put("wall_time_loop_s", wall, "s");
+    writer.put("wall_seconds_per_simulated_second", t > 0.0 ? wall / t : 0.0, "1");
+    ReportingMeta meta(writer);
+    model.finish(meta, writer.times(), writer.series());
+  });
   if (const int sig = stop_signal) {
     const std::string name = sig == SIGINT ? "SIGINT" : "SIGTERM";
     std::ostringstream where;
     where << "at t = " << t << " s of " << t_end << " s, step " << step;
-    writer.put_text("status", "interrupted: " + name + " " + where.str());
-    writer.flush();
+    guarded("end of run", false, [&] {
+      writer.put_text("status", "interrupted: " + name + " " + where.str());
+      writer.flush();
+    });
     throw Interrupted(sig, "interrupted by " + name + " " + where.str() + "; " + writer.file_path() +
                                " holds the run until then");
   }
-  writer.put_text("status", "completed");
-  writer.flush();
+  guarded("end of run", false, [&] {
+    writer.put_text("status", "completed");
+    writer.flush();
+  });
   if (!options.quiet)
     std::cerr << "completed " << step << " steps to t = " << t << " s in " << clock_text(wall) << " ("
               << (wall > 0 ? step / wall : 0.0) << " steps/s); output " << writer.file_path() << "\n";

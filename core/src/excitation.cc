@@ -19,6 +19,7 @@
 #include "seiche/core/config.h"
 #include "seiche/core/errors.h"
 #include "seiche/core/format.h"
+#include "seiche/core/limits.h"
 
 namespace seiche {
 
@@ -37,6 +38,19 @@ bool parse_token(const std::string& token, double& value) {
 
 [[noreturn]] void file_error(const std::string& path, int line, const std::string& what) {
   throw InputError(path + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what);
+}
+
+// A record of n samples is held as about ten arrays of doubles while the
+// excitation is built (time and value, their window and resampled copies,
+// the baseline fit, the integrated velocity and displacement).
+constexpr double kRecordBytesPerSample = 10 * sizeof(double);
+
+// Refuses (through `fail`, which throws) a record whose samples would not fit
+// in the memory limit (seiche/core/limits.h).
+template <typename Fail>
+void check_record_memory(double samples, const Fail& fail) {
+  const double bytes = samples * kRecordBytesPerSample;
+  if (!(bytes <= memory_limit_bytes())) fail(memory_estimate_exceeds(bytes));
 }
 
 std::ifstream open_or_fail(const std::string& path) {
@@ -266,11 +280,24 @@ SampledSignal read_peer_at2(const std::string& path) {
   std::smatch m;
   if (!std::regex_search(header[3], m, npts_re) && !std::regex_search(header[3], m, npts_old_re))
     file_error(path, 4, "expected 'NPTS= <count>, DT= <step> SEC', got '" + header[3] + "'");
+  errno = 0;
   const long npts = std::strtol(m[1].str().c_str(), nullptr, 10);
+  const bool npts_overflows = errno == ERANGE;
   double dt = 0.0;
   if (!parse_token(m[2].str(), dt) || !(dt > 0.0))
     file_error(path, 4, "DT must be a positive number, got '" + m[2].str() + "'");
-  if (npts < 2) file_error(path, 4, "NPTS must be at least 2, got " + std::to_string(npts));
+  if (npts < 2 && !npts_overflows) file_error(path, 4, "NPTS must be at least 2, got " + std::to_string(npts));
+  // The count is checked against the file before anything is allocated for
+  // it: each value takes at least two characters (a digit and a separator).
+  std::error_code size_error;
+  const auto file_bytes = std::filesystem::file_size(path, size_error);
+  if (npts_overflows || (!size_error && static_cast<double>(npts) > 0.5 * static_cast<double>(file_bytes)))
+    file_error(path, 4, "NPTS = " + m[1].str() + ": a file of " +
+                            (size_error ? std::string("this size") : std::to_string(file_bytes) + " bytes") +
+                            " cannot hold that many values");
+  check_record_memory(static_cast<double>(npts), [&](const std::string& what) {
+    file_error(path, 4, "NPTS = " + std::to_string(npts) + ": " + what);
+  });
 
   SampledSignal out;
   out.value.reserve(static_cast<std::size_t>(npts));
@@ -579,6 +606,9 @@ std::shared_ptr<const Excitation> make_sampled(const ConfigNode& s, const std::s
   sig = cut_window(sig, start, end);
   if (s.has("dt")) {
     const double dt = s.number("dt", Range::left_open(0.0, end - start));
+    check_record_memory((end - start) / dt + 1.0, [&](const std::string& what) {
+      s.fail("dt", "resampling " + fmt(end - start, 8) + " s at this step needs " + what);
+    });
     sig = resample(sig, dt);
   }
   const bool has_scale = s.has("scale"), has_pga = s.has("scale_to_pga");

@@ -254,7 +254,7 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   for (long i = 0; i < n_real; ++i) {
     all_x_[i] = pos_[i].x();
     all_y_[i] = pos_[i].y();
-    if (ph > 0.0) vel_eval_[i] = vel_[i] + ph * (acc_[i] + ext_force_[i] / mass_[i]);
+    if (ph > 0.0) vel_eval_[i] = corrected_[i] ? vel_[i] : Vec2(vel_[i] + ph * (acc_[i] + ext_force_[i] / mass_[i]));
     all_vx_[i] = vel_eval_[i].x();
     all_vy_[i] = vel_eval_[i].y();
     all_rho_[i] = rho_for_pressure[i];
@@ -1030,6 +1030,7 @@ void FluidModel::begin_step(double t, double dt) {
   if (params_.free_surface == FluidParams::FreeSurface::no_tension) hold_surface_density();
   const long n = static_cast<long>(pos_.size());
   rho_eval_.resize(pos_.size());
+  corrected_.assign(pos_.size(), 0);
   pos_old_ = pos_;
   const double half = 0.5 * dt;
 #pragma omp parallel for num_threads(n_threads_) schedule(static)
@@ -1058,7 +1059,13 @@ void FluidModel::begin_step(double t, double dt) {
 // continuity equation would lag the momentum equation by half a step, and
 // the pressure's work and the internal energy it changes would differ by
 // dt/2 m a . a, an energy source of first order in dt that the water's
-// pressure noise feeds on (docs/fluid.md, "The energy budget").
+// pressure noise feeds on (docs/fluid.md, "The energy budget"). A particle
+// the contact corrected in this step keeps v(n+1/2), which the contact set:
+// the last rates' push into the structure is what the contact took away,
+// and predicted on top it would make the continuity equation see the
+// particle leave the water it touches, step after step, while it stays on
+// the face (a particle held on the paper plate's tip lost density to 499
+// kg/m^3 in C1 at 1.5 mm).
 void FluidModel::predict_velocity(double dt) { predict_half_ = 0.5 * dt; }  // the next neighbour search predicts
 
 void FluidModel::correct(std::size_t i, const Vec2& dx, const Vec2& dv) {
@@ -1066,6 +1073,7 @@ void FluidModel::correct(std::size_t i, const Vec2& dx, const Vec2& dv) {
   SEICHE_CHECK(i < pos_.size(), "particle index out of range");
   pos_[i] += dx;
   vel_[i] += dv;
+  corrected_[i] = 1;
 }
 
 void FluidModel::add_force(std::size_t i, const Vec2& f) {

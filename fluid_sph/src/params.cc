@@ -183,13 +183,8 @@ std::shared_ptr<FluidModel> build_fluid(const ConfigNode& section, const SceneCo
   const FluidParams p = read_fluid_params(section, common, structures);
   auto model = std::make_shared<FluidModel>(p, common, structures);
   if (model->n_particles() == 0) section.fail("water", "no particles: every lattice site lies inside a structure");
-  const double limit = model->stable_dt();
-  if (common.dt > 0.0 && common.dt > limit) {
-    const StepLimits lim = model->step_limits();
-    throw InputError("time.dt: value " + fmt(common.dt) + " exceeds the fluid's stable time step " + fmt(limit) +
-                     " s (CFL limit " + fmt(lim.cfl) + " s, force limit " + fmt(lim.force) +
-                     " s at cfl = " + fmt(p.cfl) + "); allowed: dt <= " + fmt(limit) + " or 0 (auto)");
-  }
+  // A fixed time.dt is checked against the whole scene's stable step where
+  // the scene's time section is known (app/src/runner.cc, initial_dt).
   return model;
 }
 

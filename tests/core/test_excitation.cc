@@ -454,6 +454,11 @@ TEST(MalformedRecord, EachIsOneInputErrorNamingFileLineAndKey) {
       {"text.at2", std::string(at2_header) + "0.1 0.2\n0.3 abc 0.5\n", ":6:", "'abc' is not a number"},
       {"units.at2", "T\nD\nUNITS: cm/s/s\nNPTS=     2, DT= .01000 SEC\n1 2\n", ":3:", "units line"},
       {"truncated.at2", "T\nD\n", ":2:", "four header lines"},
+      // A count the file cannot hold is refused before anything is allocated for it.
+      {"npts_huge.at2", "T\nD\nThe units are (g)\nNPTS= 1000000000, DT= .01 SEC\n1 2\n", ":4:",
+       "NPTS = 1000000000: a file of 56 bytes cannot hold that many values"},
+      {"npts_overflow.at2", "T\nD\nThe units are (g)\nNPTS= 99999999999999999999, DT= .01 SEC\n1 2\n", ":4:",
+       "NPTS = 99999999999999999999: a file of"},
   };
   for (const auto& c : cases) {
     const std::string path = write_file(c.name, c.text);
@@ -512,6 +517,10 @@ TEST(ExcitationConfig, RejectsBadKeysAndValues) {
   EXPECT_NE(build_error(rec + "start: 1.0, end: 1.1, baseline_order: 5}\n", elcentro_dir()).find("needs at least 10"),
             std::string::npos);
   EXPECT_NE(build_error(rec + "smoothing: 0.1}\n", elcentro_dir()).find("smoothing"), std::string::npos);
+  // Resampling to more samples than the memory limit holds names the step.
+  const std::string fine = build_error(rec + "dt: 1.0e-13}\n", elcentro_dir());
+  EXPECT_NE(fine.find("excitation.dt"), std::string::npos) << fine;
+  EXPECT_NE(fine.find("needs an estimated"), std::string::npos) << fine;
   EXPECT_EQ(build_error("excitation: {type: pulse_c, amplitude: 1.57, period: 0.6, n: 2, start: 0.1}\n"), "");
 }
 

@@ -120,8 +120,10 @@ TEST(FluidConfig, RejectsBadSections) {
       "fluid:\n  dx: 0.002\n  water: {depth: 0.1}\n  settle_time: 0.2\n  perturbation: {mode: 1, amplitude: 0.003}\n");
   EXPECT_NE(settle.find("fluid.settle_time: value 0.2: cannot be combined with a perturbation"), std::string::npos)
       << settle;
-  const std::string dt = error_of("fluid:\n  dx: 0.003\n  water: {depth: 0.1}\n", 1e-3);
-  EXPECT_EQ(dt.rfind("time.dt: value 0.001 exceeds the fluid's stable time step", 0), 0u) << dt;
+  // The fluid does not judge a fixed time.dt: the runner checks it against
+  // the whole scene's stable step, with the line it was given on
+  // (BadScene.fluid_dt_above_the_stable_step).
+  EXPECT_EQ(error_of("fluid:\n  dx: 0.003\n  water: {depth: 0.1}\n", 1e-3), "(no error)");
 }
 
 TEST(FluidConfig, ProjectScenesBuild) {

@@ -134,6 +134,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   void compute_rates(double t);  // neighbour search + force pass at pos_, vel_eval_, rho_eval_
   void predict_velocity(double dt);  // vel_eval_: the velocity at the step's end
   double predict_half_ = 0.0;        // > 0: the next search predicts vel_eval_ over it (s)
+  std::vector<char> corrected_;      // 1: the contact moved the particle in this step (not predicted)
   void build_neighbour_data(const std::vector<double>& rho_for_pressure, double t);
   template <bool kBarriers, int kVisc, KernelType kKernel, bool kBudget>
   void force_loop();
