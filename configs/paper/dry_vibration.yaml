@@ -3,7 +3,7 @@
 # in the empty tank, clamped at the floor at x = 0.15 m, in equilibrium under
 # its own weight; it is released at t = 0 from a static tip deflection of
 # 2 mm and decays with 8 % damping in its first mode (mass-proportional, the
-# paper's Eq. 3; docs/reproduction.md section 4.10). The run reports the measured first period
+# paper's Eq. 3; docs/reproduction.md section 4.5). The run reports the measured first period
 # and damping ratio in /meta (measured_period_solid, measured_damping_ratio_solid).
 # 160 bilinear quads (4 x 40, full 2 x 2 Gauss integration) as in the paper; they lock
 # in bending and stiffen the plate (docs/solid.md compares with converged meshes);

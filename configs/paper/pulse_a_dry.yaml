@@ -2,7 +2,7 @@
 # The paper's plate alone in the empty tank (Demir 2020, section 3.1, Fig. 9 / 3.2, Fig. 14):
 # 3 mm x 80 mm rubber, 4 x 40 bilinear quads, E = 10 MPa, nu = 0.3, rho = 2000 kg/m^3,
 # 8 % damping in the plate's first mode, mass-proportional (the paper's Eq. 3,
-# C = int mu N^T N dV; docs/reproduction.md section 4.10), clamped at the floor at x = 0.15 m, in a 0.30 x 0.25 m tank.
+# C = int mu N^T N dV; docs/reproduction.md section 4.5), clamped at the floor at x = 0.15 m, in a 0.30 x 0.25 m tank.
 # Tank frame: the plate feels g - a_table(t) e_x; the tip displacement is relative to the tank.
 name: pulse_a_dry
 time: {end: 2.0, dt: 5.0e-4}

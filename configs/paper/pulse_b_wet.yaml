@@ -4,7 +4,7 @@
 # Plate: 3 mm x 80 mm, 4 x 40 bilinear quads, E = 10 MPa, nu = 0.3,
 # rho = 2000 kg/m^3, 8 % damping in the dry plate's first mode, mass-proportional
 # (the paper's Eq. 3, the same coefficient dry and wet; docs/reproduction.md
-# section 4.10), clamped at the floor at
+# section 4.5), clamped at the floor at
 # x = 0.15 m. Water: WCSPH, dx = 1.5 mm, h = 1.33 dx, Monaghan viscosity
 # alpha = 1, beta = 0.2, eta^2 = 0.001 h^2, XSPH eps = 0.005; the paper gives no
 # sound speed: c0 = 10 sqrt(g H) = 9.9 m/s (auto). Coupling: node-to-line

@@ -44,12 +44,11 @@ constexpr double kRegressionUntil = 0.45;  // s
 constexpr double kRegressionTol = 0.02;
 // The largest |tip x| up to kCompareUntil (the pulse's first peak, 0.16 s)
 // at the paper's dx = 1.5 mm, and the tolerance for the 3 mm run. With the
-// paper's mass-proportional damping (docs/reproduction.md, section 4.10) the
-// first peak is 12.88 / 13.35 / 13.59 mm at 3 / 2 / 1.5 mm: a coarse-grid
-// error of 0.71 mm (0.20 mm under the old Rayleigh damping, which also damped
-// this swing); the tolerance is 1.0 mm.
+// paper's mass-proportional damping (docs/reproduction.md, sections 4.5 and
+// 7) the first peak is 12.97 / 13.34 / 13.45 mm at 3 / 2 / 1.5 mm (git
+// 3ba0bfe, 2 s runs): a coarse-grid error of 0.48 mm; the tolerance is 1.0 mm.
 constexpr double kCompareUntil = 0.3;             // s
-constexpr double kFullResolutionPeak = 0.013588;  // m
+constexpr double kFullResolutionPeak = 0.013449;  // m
 constexpr double kCoarsePeakTol = 0.0010;         // m
 
 struct Series {
