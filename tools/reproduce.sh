@@ -102,7 +102,7 @@ run elcentro_wet elcentro_wet.yaml
 
 conv=(pulse_c1_wet)
 if [ "$convergence" = 1 ]; then
-  # Speed against error on pulse_c1_wet (docs/reproduction.md, section 6).
+  # Speed against error on pulse_c1_wet (docs/reproduction.md, section 7).
   for d in 0.003 0.002; do run "conv_dx${d}" pulse_c1_wet.yaml --set "fluid.dx=$d"; conv+=("conv_dx${d}"); done
   for a in 0.1 0.3; do
     run "conv_alpha${a}" pulse_c1_wet.yaml --set "fluid.dx=0.003" --set "fluid.viscosity.alpha=$a"

@@ -236,7 +236,7 @@ void run_scene(Scene& scene, const RunOptions& options) {
     try {
       writer.put_text("status", "failed: " + what);
       writer.flush();
-    } catch (const RunError&) {
+    } catch (...) {
     }
     if (!analyse) return;
     try {
@@ -255,8 +255,7 @@ void run_scene(Scene& scene, const RunOptions& options) {
       record_failure(e.what(), in_loop);
       throw;
     } catch (const std::exception& e) {
-      const std::string where = std::string(phase) + (in_loop ? ", step " + std::to_string(step + 1)
-                                                                : ", after step " + std::to_string(step));
+      const std::string where = std::string(phase) + ", after step " + std::to_string(step);
       const RunError error(std::string("unexpected error: ") + e.what(), where, t);
       record_failure(error.what(), in_loop);
       throw error;

@@ -985,8 +985,8 @@ void FluidModel::settle() {
   double t = 0.0, e_prev = 0.0;
   std::int64_t steps = 0;
   while (t < params_.settle_time) {
-    // The run's own step rule: time.dt if fixed (checked against the limit
-    // when the fluid was built), else time.dt_factor times the limit.
+    // The run's own step rule: time.dt if fixed (the runner checks it
+    // against the scene's limit before the run), else time.dt_factor times the limit.
     const double dt = fixed_dt_ > 0.0 ? std::min(fixed_dt_, stable_dt()) : dt_safety_ * stable_dt();
     try {
       begin_step(0.0, dt);

@@ -89,7 +89,7 @@ TEST(RunnerFailures, AnExceptionOfALibraryInAStepFailsTheRunWithWhereAndWhen) {
   const Folder f;
   const std::string what = run_failing<std::logic_error>(f, 40);
   EXPECT_NE(what.find("unexpected error: the model broke in step 40"), std::string::npos) << what;
-  EXPECT_NE(what.find("time loop, step 40"), std::string::npos) << what;
+  EXPECT_NE(what.find("time loop, after step 39"), std::string::npos) << what;
   EXPECT_NE(what.find("t = 0.00975"), std::string::npos) << what;  // 39 steps of 0.25 ms
   const std::string status = seiche_test::read_meta_text(f.h5(), "status");
   EXPECT_EQ(status, "failed: " + what);
