@@ -13,12 +13,53 @@
 
 namespace seiche::h5 {
 
+// What HDF5's error stack says about the call that just failed (the stack is
+// kept while its printing is off): the API function, and the innermost
+// reason with the outer one, e.g. "H5Dcreate2: name already exists (unable
+// to create dataset)". Clears the stack.
+inline std::string error_stack_text() {
+  struct Walk {
+    std::string api, inner, outer;
+  } walk;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned n, const H5E_error2_t* e, void* data) -> herr_t {
+        auto& w = *static_cast<Walk*>(data);
+        const std::string desc = e->desc ? e->desc : "";
+        if (n == 0) w.inner = desc;
+        w.outer = desc;
+        if (e->func_name) w.api = e->func_name;
+        return 0;
+      },
+      &walk);
+  H5Eclear2(H5E_DEFAULT);
+  if (walk.api.empty()) return "";
+  std::string text = walk.api + ": " + walk.inner;
+  if (!walk.outer.empty() && walk.outer != walk.inner) text += " (" + walk.outer + ")";
+  return text;
+}
+
+// "HDF5: WHAT failed: REASON": the reason from the error stack, or from the
+// system when it refused a write.
+[[noreturn]] inline void fail(const std::string& what) {
+  const int e = errno;  // set by HDF5's file driver when the system refused a write
+  const std::string stack = error_stack_text();
+  std::string message = "HDF5: " + what + " failed";
+  if (e == ENOSPC || e == EDQUOT || e == EIO || e == EROFS || e == EFBIG)
+    message += ": " + std::string(std::strerror(e));
+  else if (!stack.empty())
+    message += ": " + stack;
+  throw RunError(message);
+}
+
 class H5Handle {
  public:
   using Closer = herr_t (*)(hid_t);
   H5Handle() = default;
-  H5Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {
-    if (id_ < 0) throw RunError("HDF5 call failed (see the HDF5 error stack above)");
+  /// `what` names the call and its object for the message if `id` is an error.
+  H5Handle(hid_t id, Closer closer, const std::string& what = "opening an HDF5 object")
+      : id_(id), closer_(closer) {
+    if (id_ < 0) fail(what);
   }
   H5Handle(H5Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
   H5Handle& operator=(H5Handle&& o) noexcept {
@@ -44,11 +85,7 @@ class H5Handle {
 };
 
 inline void check(herr_t status, const std::string& what) {
-  if (status >= 0) return;
-  const int e = errno;  // set by HDF5's file driver when the system refused a write
-  std::string message = "HDF5: " + what + " failed";
-  if (e == ENOSPC || e == EDQUOT || e == EIO || e == EROFS || e == EFBIG) message += ": " + std::string(std::strerror(e));
-  throw RunError(message);
+  if (status < 0) fail(what);
 }
 
 inline void write_string_attribute(hid_t obj, const std::string& name, const std::string& value) {
@@ -57,7 +94,7 @@ inline void write_string_attribute(hid_t obj, const std::string& name, const std
   check(H5Tset_strpad(type, H5T_STR_NULLTERM), "H5Tset_strpad");
   H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   if (H5Aexists(obj, name.c_str()) > 0) check(H5Adelete(obj, name.c_str()), "H5Adelete");
-  H5Handle attr(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  H5Handle attr(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "H5Acreate2 " + name);
   const std::string padded = value.empty() ? std::string(1, '\0') : value;
   check(H5Awrite(attr, type, padded.data()), "H5Awrite " + name);
 }
@@ -65,7 +102,8 @@ inline void write_string_attribute(hid_t obj, const std::string& name, const std
 inline void write_double_attribute(hid_t obj, const std::string& name, double value) {
   H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   if (H5Aexists(obj, name.c_str()) > 0) check(H5Adelete(obj, name.c_str()), "H5Adelete");
-  H5Handle attr(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  H5Handle attr(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                "H5Acreate2 " + name);
   check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "H5Awrite " + name);
 }
 
@@ -74,7 +112,8 @@ template <typename T>
 void write_matrix(hid_t group, const std::string& name, const T* data, hsize_t rows, hsize_t cols, hid_t type) {
   hsize_t dims[2] = {rows, cols};
   H5Handle space(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-  H5Handle set(H5Dcreate2(group, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  H5Handle set(H5Dcreate2(group, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+               "H5Dcreate2 " + name);
   if (rows * cols > 0) check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dwrite " + name);
 }
 

@@ -120,7 +120,7 @@ struct RunWriter::Impl {
     hsize_t chunk[1] = {kChunk};
     check(H5Pset_chunk(plist, 1, chunk), "H5Pset_chunk");
     s.dataset = H5Handle(H5Dcreate2(timeseries, s.name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist,
-                                    H5P_DEFAULT), H5Dclose);
+                                    H5P_DEFAULT), H5Dclose, "H5Dcreate2 /timeseries/" + s.name);
     write_string_attribute(s.dataset, "units", s.units);
   }
 
@@ -215,7 +215,8 @@ RunWriter::RunWriter(const std::string& dir, const std::string& resolved_scene, 
   // running run up to its last flush. Two runs never share the file: the
   // output folder's own lock (.seiche.lock) refuses the second.
   check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
-  impl_->file = H5Handle(H5Fcreate(file_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
+  impl_->file = H5Handle(H5Fcreate(file_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose,
+                         "H5Fcreate " + file_path());
   H5Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
   check(H5Pset_attr_phase_change(gcpl, 0, 0), "H5Pset_attr_phase_change");
   impl_->meta = H5Handle(H5Gcreate2(impl_->file, "/meta", H5P_DEFAULT, gcpl, H5P_DEFAULT), H5Gclose);

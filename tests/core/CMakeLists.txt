@@ -6,6 +6,7 @@ endif()
 
 # The HDF5 run writer (links seiche_io and HDF5).
 seiche_add_gtest(io_tests SOURCES io_test_run_writer.cc LIBS seiche_io PkgConfig::SEICHE_HDF5 LABELS unit)
+target_include_directories(io_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)  # io_h5.h
 
 # tools/plot.py on synthetic run files (Debian's /usr/bin/python3 with
 # python3-matplotlib and python3-h5py; about 8 s).

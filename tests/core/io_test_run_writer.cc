@@ -5,10 +5,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "io_h5.h"  // private to seiche_io: its failure messages
 #include "seiche/core/errors.h"
 #include "seiche/core/output.h"
 
@@ -128,5 +130,38 @@ TEST(RunWriter, KilledRunKeepsRowsUpToTheLastFlush) {
   const auto q = read_vector(f, "/timeseries/q");
   EXPECT_EQ(q.size(), 50u);
   H5Fclose(f);
+  fs::remove_all(dir);
+}
+
+// Every HDF5 failure says which call failed, on which object, and why
+// (issue 13, item 6): the reason comes from HDF5's own error stack, which
+// is kept while its printing is off.
+TEST(H5Errors, AFailedCallNamesItsObjectAndHdf5sReason) {
+  const fs::path dir = temp_dir("h5errors");
+  fs::create_directories(dir);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::string path = (dir / "f.h5").string();
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const double v[2] = {1.0, 2.0};
+  seiche::h5::write_matrix(file, "twice", v, 2, 1, H5T_NATIVE_DOUBLE);
+  std::string what;
+  try {
+    seiche::h5::write_matrix(file, "twice", v, 2, 1, H5T_NATIVE_DOUBLE);
+  } catch (const seiche::RunError& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find("HDF5: H5Dcreate2 twice failed: H5Dcreate2: "), std::string::npos) << what;
+  EXPECT_NE(what.find("exists"), std::string::npos) << what;  // HDF5's reason: the name is taken
+  std::printf("%s\n", what.c_str());
+  what.clear();
+  try {
+    seiche::h5::check(H5Gclose(static_cast<hid_t>(-5)), "H5Gclose of a bad id");
+  } catch (const seiche::RunError& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find("HDF5: H5Gclose of a bad id failed: H5Gclose: "), std::string::npos) << what;
+  std::printf("%s\n", what.c_str());
+  H5Fclose(file);
   fs::remove_all(dir);
 }
