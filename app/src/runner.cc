@@ -248,16 +248,16 @@ void run_scene(Scene& scene, const RunOptions& options) {
   // Runs one phase of the run; anything it throws, not only RunError, fails
   // the run that way (a library's std::exception names no place or time: the
   // phase and the step give them).
-  const auto guarded = [&](const char* phase, bool in_loop, const auto& body) {
+  const auto guarded = [&](const char* phase, bool analyse, const auto& body) {
     try {
       body();
     } catch (const RunError& e) {
-      record_failure(e.what(), in_loop);
+      record_failure(e.what(), analyse);
       throw;
     } catch (const std::exception& e) {
       const std::string where = std::string(phase) + ", after step " + std::to_string(step);
       const RunError error(std::string("unexpected error: ") + e.what(), where, t);
-      record_failure(error.what(), in_loop);
+      record_failure(error.what(), analyse);
       throw error;
     }
   };

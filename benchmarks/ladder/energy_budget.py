@@ -32,29 +32,29 @@ TERMS = [
 
 
 def change(run, name, t0, t1):
-    """The series' change over [t0, t1], 0 when the run did not write it."""
+    """The series' change over [t0, t1], None when the run did not write it."""
     got = run.get(name)
     if got is None:
-        return 0.0
+        return None
     t, y = got
     return np.interp(t1, t, y) - np.interp(t0, t, y)
 
 
 def budget(run, t0, t1):
     total = change(run, "mechanical_energy_fluid", t0, t1)
-    parts = " ".join(f"{n.split('_')[0]} {change(run, n + '_energy_fluid', t0, t1):+.3e}"
+    parts = " ".join(f"{n.split('_')[0]} {change(run, n + '_energy_fluid', t0, t1) or 0.0:+.3e}"
                      for n in ("kinetic", "potential", "internal"))
     print(f"[{t0:g}, {t1:g}] s: the water's mechanical energy changes by {total:+.4e} J/m ({parts})")
     s = 0.0
     for n in TERMS:
-        if run.get(n) is None:
+        w = change(run, n, t0, t1)
+        if w is None:
             print(f"  {n:32s} (not written)")
             continue
-        w = change(run, n, t0, t1)
         s += w
         print(f"  {n:32s} {w:+.4e} J/m")
     print(f"  {'sum of the terms':32s} {s:+.4e} J/m; unexplained {total - s:+.4e} J/m")
-    print(f"  the walls' work on the water (-work_pressure_structures) {-change(run, 'work_pressure_structures', t0, t1):+.4e} J/m")
+    print(f"  the walls' work on the water (-work_pressure_structures) {-(change(run, 'work_pressure_structures', t0, t1) or 0.0):+.4e} J/m")
 
 
 def nearest_snapshot(run, t):

@@ -286,7 +286,7 @@ SampledSignal read_peer_at2(const std::string& path) {
   double dt = 0.0;
   if (!parse_token(m[2].str(), dt) || !(dt > 0.0))
     file_error(path, 4, "DT must be a positive number, got '" + m[2].str() + "'");
-  if (npts < 2 && !npts_overflows) file_error(path, 4, "NPTS must be at least 2, got " + std::to_string(npts));
+  if (npts < 2) file_error(path, 4, "NPTS must be at least 2, got " + std::to_string(npts));
   // The count is checked against the file before anything is allocated for
   // it: each value takes at least two characters (a digit and a separator).
   std::error_code size_error;
