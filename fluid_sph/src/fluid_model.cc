@@ -870,6 +870,11 @@ std::array<double, 4> inverse_moment(double mxx, double mxy, double myy) {
   if (at_free_surface(mxx, mxy, myy) || det <= 0.0) return {1.0, 0.0, 0.0, 1.0};
   return {myy / det, -mxy / det, -mxy / det, mxx / det};
 }
+
+// The potential energy a particle of mass m gains when it is moved by d off
+// its velocity (shifting, XSPH's part of the drift): the energy budget counts
+// it as work done on the water (fluid.energy_terms).
+double potential_energy_change(double m, const Vec2& gravity, const Vec2& d) { return -m * gravity.dot(d); }
 }  // namespace
 
 // fluid.free_surface: no_tension. A free-surface particle's density is
@@ -964,7 +969,7 @@ void FluidModel::shift_particles(double dt) {
       d = n2 > 0.0 ? Vec2(d - (d.dot(nrm) / n2) * nrm) : Vec2::Zero();
     }
     pos_[i] += d;
-    work -= mass_[i] * gravity.dot(d);
+    work += potential_energy_change(mass_[i], gravity, d);
   }
   work_[kShifting] += work;
 }
@@ -1045,7 +1050,7 @@ void FluidModel::begin_step(double t, double dt) {
     // XSPH moves a particle off its velocity: the potential energy it changes.
     double work = 0.0;
 #pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(+ : work)
-    for (long i = 0; i < n; ++i) work -= mass_[i] * body_.gravity.dot(dt * xsph_[i]);
+    for (long i = 0; i < n; ++i) work += potential_energy_change(mass_[i], body_.gravity, dt * xsph_[i]);
     work_[kXsph] += work;
   }
   if (params_.shifting == FluidParams::Shifting::fickian) shift_particles(dt);

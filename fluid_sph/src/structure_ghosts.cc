@@ -164,7 +164,7 @@ bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double 
     return true;
   };
   const double dx = xj - xi, dy = yj - yi;
-  const double len = std::hypot(dx, dy);
+  const double len = std::sqrt(dx * dx + dy * dy);
   const double t_end = len > 0.0 ? kOnFace * params_.dx / len : 0.0;
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
     const int b = block_barrier_list_[q];
@@ -196,7 +196,7 @@ bool FluidModel::ghost_mode_pair_barred(double xi, double yi, double xj, double 
 
 bool FluidModel::ghost_visible(double xi, double yi, double xg, double yg, int face, int cell) const {
   // Visible if the first crossing (ties within round-off) is through `face`.
-  const double len = std::hypot(xg - xi, yg - yi);
+  const double len = std::sqrt((xg - xi) * (xg - xi) + (yg - yi) * (yg - yi));
   const double t_min = len > 0.0 ? -kOnFace * params_.dx / len : 0.0;  // the particle on the face sees it
   double t_first = 2.0, t_face = 2.0;
   for (int q = block_barrier_start_[cell]; q < block_barrier_start_[cell + 1]; ++q) {
