@@ -58,7 +58,10 @@ def budget(run, t0, t1):
 
 
 def nearest_snapshot(run, t):
-    snaps = run.snapshots["particles"]
+    snaps = run.snapshots.get("particles")
+    if not snaps:
+        sys.exit(f"{run.path}: --map needs particle snapshots with dissipated_energy "
+                 "(run with --set output.snapshot_interval=T --set fluid.energy_terms=true)")
     return min(snaps, key=lambda s: abs(s[0] - t))
 
 

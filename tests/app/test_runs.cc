@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "cli_harness.h"
@@ -444,6 +446,33 @@ TEST(Runs, AResolvedSceneOver64KiBIsStored) {
   const std::string stored = read_meta_text((out / "run.h5").string(), "scene");
   EXPECT_GT(stored.size(), 70000u);
   EXPECT_NE(stored.find(long_name), std::string::npos);
+  EXPECT_EQ(read_meta_text((out / "run.h5").string(), "status"), "completed");
+}
+
+// The other trigger of item 6: a polygon wall of 3 001 vertices (a circle of
+// 2 cm radius under the water) makes a resolved scene over 64 KiB; the run
+// stores it whole and completes.
+TEST(Runs, APolygonWallOf3001VerticesIsStored) {
+  const auto dir = scratch("big_polygon");
+  constexpr int kVertices = 3001;
+  std::ostringstream wall;
+  wall.precision(9);
+  wall << "\ncoupling:\n  rigid_walls:\n    - name: disc\n      shape: polygon\n      vertices: [";
+  for (int k = 0; k < kVertices; ++k) {
+    const double a = 2.0 * std::acos(-1.0) * k / kVertices;
+    wall << (k ? ", " : "") << "[" << 0.15 + 0.02 * std::cos(a) << ", " << 0.05 + 0.02 * std::sin(a) << "]";
+  }
+  wall << "]\n";
+  const std::string scene =
+      write_scene(dir, "polygon.yaml", slurp(SEICHE_SOURCE_DIR "/configs/hydrostatic.yaml") + wall.str());
+  const auto out = dir / "out";
+  const auto r = run_seiche("run '" + scene + "' --output '" + out.string() +
+                                "' --set fluid.dx=0.01 --set time.end=0.002 --set output.snapshot_interval=0 --quiet",
+                            dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string stored = read_meta_text((out / "run.h5").string(), "scene");
+  EXPECT_GT(stored.size(), 65536u);
+  EXPECT_NE(stored.find("disc"), std::string::npos);
   EXPECT_EQ(read_meta_text((out / "run.h5").string(), "status"), "completed");
 }
 
