@@ -467,7 +467,7 @@ TEST(Runs, APolygonWallOf3001VerticesIsStored) {
       write_scene(dir, "polygon.yaml", slurp(SEICHE_SOURCE_DIR "/configs/hydrostatic.yaml") + wall.str());
   const auto out = dir / "out";
   const auto r = run_seiche("run '" + scene + "' --output '" + out.string() +
-                                "' --set fluid.dx=0.01 --set time.end=0.002 --set output.snapshot_interval=0 --quiet",
+                                "' --set fluid.dx=0.01 --set time.end=0.002 --set output.timeseries_interval=0.001 --set output.snapshot_interval=0 --quiet",
                             dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string stored = read_meta_text((out / "run.h5").string(), "scene");
