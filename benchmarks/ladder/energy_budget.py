@@ -79,6 +79,8 @@ def dissipation_map(run, t0, t1, near, out):
     import matplotlib.pyplot as plt
     (ta, pa), (tb, pb) = nearest_snapshot(run, t0), nearest_snapshot(run, t1)
     a, b = run.snapshot(pa), run.snapshot(pb)
+    if "dissipated_energy" not in b["fields"]:
+        sys.exit(f"{run.path}: its snapshots have no dissipated_energy (run with --set fluid.energy_terms=true)")
     e = by_id(b, "dissipated_energy") - by_id(a, "dissipated_energy")
     p = by_id(b, "points")
     d = np.hypot(p[:, 0] - near[0], p[:, 1] - near[1])
