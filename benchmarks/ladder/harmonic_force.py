@@ -3,7 +3,7 @@
 in phase with the displacement and in quadrature, from a run file.
 
     /usr/bin/python3 benchmarks/ladder/harmonic_force.py RUN.h5 --frequency F --amplitude A
-        [--t0 1.0] [--t1 END] [--suffix ""] [--linear MODES.h5 --wall NAME]
+        [--t0 1.0] [--t1 END] [--suffix ""] [--linear MODES.h5 --wall NAME] [--windows DT]
 
 Least squares of F(t) = pressure_force_x + contact_force_x on
 [c0 + c1 t + a sin(w t) + b cos(w t)] over whole cycles in [t0, t1]. Prints
@@ -16,6 +16,12 @@ times its displacement, so no sampling of the force's noise enters).
 With --linear, the same fit of linear theory's force on the wall from rest
 (`seiche modes SCENE --forced T:DT --output LIN`, /forced/force_x_<wall>)
 over the same window: the reference a run from rest should meet.
+With --windows DT (and --linear), the work on the water per cycle in each
+window [k DT, (k + 1) DT] from t = 0 to the run's end, the run's (energy
+series) beside linear theory's (its force times the wall's velocity
+A w cos(w t)): a start's slow transient (a sloshing mode beating with the
+motion) moves the work from window to window, and the two can be compared
+window by window.
 """
 import argparse
 
@@ -33,6 +39,7 @@ def main():
     ap.add_argument("--suffix", default="")
     ap.add_argument("--linear", help="modes.h5 of `seiche modes --forced` on the run's scene")
     ap.add_argument("--wall", default="plate", help="the rigid wall's name in --linear (default: plate)")
+    ap.add_argument("--windows", type=float, help="with --linear: the work per cycle in windows of DT s from t = 0")
     a = ap.parse_args()
     with h5py.File(a.file, "r") as f:
         ts = f["timeseries"]
@@ -74,6 +81,18 @@ def main():
         cl, rl = fit(tl, Fl)
         report(f"linear theory from rest ({a.linear})", cl, rl)
         print(f"  run against linear from rest: in phase {100 * (c[2] / cl[2] - 1):+.1f} %")
+        if a.windows and work is not None:
+            power = -Fl * a.amplitude * w * np.cos(w * tl)  # the wall's power into the water
+            wl = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(tl))])
+            print(f"  work on the water per cycle by window (J/m): run, linear theory, run - linear")
+            k = 0
+            while (k + 1) * a.windows <= min(t[-1], tl[-1]) + 1e-9:
+                lo, hi = k * a.windows, (k + 1) * a.windows
+                cycles = a.windows * a.frequency
+                run_w = -(np.interp(hi, t, work) - np.interp(lo, t, work)) / cycles
+                lin_w = (np.interp(hi, tl, wl) - np.interp(lo, tl, wl)) / cycles
+                print(f"    [{lo:g}, {hi:g}] s  {run_w:+.3e}  {lin_w:+.3e}  {run_w - lin_w:+.3e}")
+                k += 1
 
 
 if __name__ == "__main__":
