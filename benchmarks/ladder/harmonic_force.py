@@ -41,6 +41,8 @@ def main():
     ap.add_argument("--wall", default="plate", help="the rigid wall's name in --linear (default: plate)")
     ap.add_argument("--windows", type=float, help="with --linear: the work per cycle in windows of DT s from t = 0")
     a = ap.parse_args()
+    if a.windows is not None and (a.windows <= 0 or not a.linear):
+        ap.error("--windows takes a positive DT and needs --linear")
     with h5py.File(a.file, "r") as f:
         ts = f["timeseries"]
         t = ts["time"][()]
@@ -81,19 +83,18 @@ def main():
         cl, rl = fit(tl, Fl)
         report(f"linear theory from rest ({a.linear})", cl, rl)
         print(f"  run against linear from rest: in phase {100 * (c[2] / cl[2] - 1):+.1f} %")
-        if a.windows and work is not None:
+        if a.windows and work is None:
+            print("  --windows: the run has no work_pressure_structures series")
+        elif a.windows:
             power = -Fl * a.amplitude * w * np.cos(w * tl)  # the wall's power into the water
             wl = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(tl))])
-            print(f"  work on the water per cycle by window (J/m): run, linear theory, run - linear")
-            k = 0
-            while (k + 1) * a.windows <= min(t[-1], tl[-1]) + 1e-9:
-                lo, hi = k * a.windows, (k + 1) * a.windows
-                cycles = a.windows * a.frequency
+            cycles = a.windows * a.frequency
+            n_windows = int(np.floor(min(t[-1], tl[-1]) / a.windows + 1e-9))
+            print("  work on the water per cycle by window (J/m): run, linear theory, run - linear")
+            for lo, hi in ((k * a.windows, (k + 1) * a.windows) for k in range(n_windows)):
                 run_w = -(np.interp(hi, t, work) - np.interp(lo, t, work)) / cycles
                 lin_w = (np.interp(hi, tl, wl) - np.interp(lo, tl, wl)) / cycles
                 print(f"    [{lo:g}, {hi:g}] s  {run_w:+.3e}  {lin_w:+.3e}  {run_w - lin_w:+.3e}")
-                k += 1
-
 
 if __name__ == "__main__":
     main()

@@ -456,17 +456,17 @@ TEST(Runs, APolygonWallOf3001VerticesIsStored) {
   const auto dir = scratch("big_polygon");
   constexpr int kVertices = 3001;
   std::ostringstream wall;
-  wall.precision(9);
   wall << "\ncoupling:\n  rigid_walls:\n    - name: disc\n      shape: polygon\n      vertices: [";
+  std::string last;  // the last vertex as written: found in the stored scene if it is whole
   for (int k = 0; k < kVertices; ++k) {
     const double a = 2.0 * std::acos(-1.0) * k / kVertices;
-    wall << (k ? ", " : "") << "[" << 0.15 + 0.02 * std::cos(a) << ", " << 0.05 + 0.02 * std::sin(a) << "]";
+    std::ostringstream v;
+    v.precision(9);
+    v << "[" << 0.15 + 0.02 * std::cos(a) << ", " << 0.05 + 0.02 * std::sin(a) << "]";
+    last = v.str();
+    wall << (k ? ", " : "") << last;
   }
   wall << "]\n";
-  std::ostringstream last;  // the last vertex as written: found in the stored scene if it is whole
-  last.precision(9);
-  last << "[" << 0.15 + 0.02 * std::cos(2.0 * std::acos(-1.0) * (kVertices - 1) / kVertices) << ", "
-       << 0.05 + 0.02 * std::sin(2.0 * std::acos(-1.0) * (kVertices - 1) / kVertices) << "]";
   const std::string scene =
       write_scene(dir, "polygon.yaml", slurp(SEICHE_SOURCE_DIR "/configs/hydrostatic.yaml") + wall.str());
   const auto out = dir / "out";
@@ -477,7 +477,7 @@ TEST(Runs, APolygonWallOf3001VerticesIsStored) {
   const std::string stored = read_meta_text((out / "run.h5").string(), "scene");
   EXPECT_GT(stored.size(), 65536u);
   EXPECT_NE(stored.find("disc"), std::string::npos);
-  EXPECT_NE(stored.find(last.str()), std::string::npos) << last.str();
+  EXPECT_NE(stored.find(last), std::string::npos) << last;
   EXPECT_EQ(read_meta_text((out / "run.h5").string(), "status"), "completed");
 }
 
