@@ -1,14 +1,16 @@
 #!/usr/bin/python3
-"""The water's force on a rigid wall driven as A sin(2 pi f t): its component
-in phase with the displacement and in quadrature, from a run file.
+"""The water's force on a rigid wall driven as A (sin(2 pi f t + phi) - sin phi):
+its component in phase with the displacement and in quadrature, from a run file.
 
     /usr/bin/python3 benchmarks/ladder/harmonic_force.py RUN.h5 --frequency F --amplitude A
-        [--t0 1.0] [--t1 END] [--suffix ""] [--linear MODES.h5 --wall NAME] [--windows DT]
+        [--phase-deg PHI] [--t0 1.0] [--t1 END] [--suffix ""] [--linear MODES.h5 --wall NAME]
+        [--windows DT]
 
 Least squares of F(t) = pressure_force_x + contact_force_x on
-[c0 + c1 t + a sin(w t) + b cos(w t)] over whole cycles in [t0, t1]. Prints
-a (in phase with the displacement A sin(w t), N/m), b (in phase with the
-velocity), the in-phase force per unit displacement a / A (N/m per m) and the
+[c0 + c1 t + a sin(w t + phi) + b cos(w t + phi)] over whole cycles in
+[t0, t1], phi the wall's `motion.phase_deg` (default 0; -90 starts the wall
+at rest, d = A (1 - cos w t)). Prints a (in phase with the oscillating
+displacement A sin(w t + phi), N/m), b (in phase with the velocity), the in-phase force per unit displacement a / A (N/m per m) and the
 added mass a / (A w^2) (kg/m), and the work the wall does on the water per
 cycle: pi A (-b) from the fit, and from the run's energy series (minus the
 change of `work_pressure_structures` over the window, every step's force
@@ -19,7 +21,7 @@ over the same window: the reference a run from rest should meet.
 With --windows DT (and --linear), the work on the water per cycle in each
 window [k DT, (k + 1) DT] from t = 0 to the run's end, the run's (energy
 series) beside linear theory's (its force times the wall's velocity
-A w cos(w t)): a start's slow transient (a sloshing mode beating with the
+A w cos(w t + phi)): a start's slow transient (a sloshing mode beating with the
 motion) moves the work from window to window, and the two can be compared
 window by window.
 """
@@ -34,6 +36,7 @@ def main():
     ap.add_argument("file")
     ap.add_argument("--frequency", type=float, required=True)
     ap.add_argument("--amplitude", type=float, required=True)
+    ap.add_argument("--phase-deg", type=float, default=0.0, help="the wall's motion.phase_deg (default 0)")
     ap.add_argument("--t0", type=float, default=1.0)
     ap.add_argument("--t1", type=float, default=None)
     ap.add_argument("--suffix", default="")
@@ -49,18 +52,19 @@ def main():
         F = ts["pressure_force_x" + a.suffix][()] + ts["contact_force_x" + a.suffix][()]
         work = ts["work_pressure_structures"][()] if "work_pressure_structures" in ts else None
     w = 2 * np.pi * a.frequency
+    phi = np.radians(a.phase_deg)
     t1 = a.t1 if a.t1 is not None else t[-1]
     n_cycles = np.floor((t1 - a.t0) * a.frequency + 1e-9)
     t1 = a.t0 + n_cycles / a.frequency
 
     def fit(t, F):
         m = (t >= a.t0 - 1e-9) & (t <= t1 + 1e-9)
-        X = np.column_stack([np.ones(m.sum()), t[m], np.sin(w * t[m]), np.cos(w * t[m])])
+        X = np.column_stack([np.ones(m.sum()), t[m], np.sin(w * t[m] + phi), np.cos(w * t[m] + phi)])
         c, *_ = np.linalg.lstsq(X, F[m], rcond=None)
         return c, (F[m] - X @ c).std()
 
     def report(label, c, resid, per_cycle_energy=None):
-        print(f"{label}: f = {a.frequency} Hz, A = {a.amplitude} m, {int(n_cycles)} cycles in [{a.t0}, {t1:.3f}] s")
+        print(f"{label}: f = {a.frequency} Hz, A = {a.amplitude} m, phase {a.phase_deg:g} deg, {int(n_cycles)} cycles in [{a.t0}, {t1:.3f}] s")
         print(f"  in phase with displacement {c[2]:.4f} N/m, with velocity {c[3]:.4f} N/m, residual RMS {resid:.4f} N/m")
         print(f"  force per unit displacement {c[2] / a.amplitude:.2f} N/m per m, added mass {c[2] / (a.amplitude * w * w):.3f} kg/m")
         line = f"  work on the water per cycle: {-np.pi * a.amplitude * c[3]:.3e} J/m from the fit"
@@ -86,7 +90,7 @@ def main():
         if a.windows and work is None:
             print("  --windows: the run has no work_pressure_structures series")
         elif a.windows:
-            power = -Fl * a.amplitude * w * np.cos(w * tl)  # the wall's power into the water
+            power = -Fl * a.amplitude * w * np.cos(w * tl + phi)  # the wall's power into the water
             wl = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(tl))])
             cycles = a.windows * a.frequency
             n_windows = int(np.floor(min(t[-1], tl[-1]) / a.windows + 1e-9))
