@@ -5,7 +5,8 @@ add_library(seiche_fluid STATIC
   src/diagnostics.cc
   src/coupling_adapter.cc
   src/structure_ghosts.cc
-  src/params.cc)
+  src/params.cc
+  src/checkpoint.cc)
 target_include_directories(seiche_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(seiche_fluid PUBLIC seiche_core OpenMP::OpenMP_CXX)
 # The fluid implements coupling::ParticleSystem (coupler/interfaces.h, header

@@ -17,7 +17,8 @@ add_library(seiche_solid STATIC
   src/coupling_adapter.cc
   src/linear_plate.cc
   src/potential_flow.cc
-  src/modes.cc)
+  src/modes.cc
+  src/checkpoint.cc)
 target_include_directories(seiche_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Only the header-only coupling interfaces (no link to the coupler's code).
 target_include_directories(seiche_solid PUBLIC ${PROJECT_SOURCE_DIR}/coupler/include)

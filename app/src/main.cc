@@ -33,6 +33,13 @@ const Command kCommands[] = {
      "      writes everything with status 'interrupted' and exits 130 or 143; a second\n"
      "      signal ends it at once. run.h5 can be read while the run goes (up to its\n"
      "      last flush, every output.flush_interval)\n"},
+    {"resume",
+     "  seiche resume DIR [--set time.end=T] [--quiet]\n"
+     "      go on with the run in DIR from its last checkpoint (DIR/checkpoint.h5,\n"
+     "      written every output.checkpoint_interval of wall time and at the run's end):\n"
+     "      a run that was killed, interrupted or failed goes on exactly as it would\n"
+     "      have; a completed one is extended to a later time.end, the only value\n"
+     "      that may change. The scene file must be as it was\n"},
     {"check",
      "  seiche check SCENE.yaml [--set key.path=value ...]\n"
      "      validate the scene and print it as resolved, with derived numbers\n"},
@@ -185,6 +192,13 @@ int main(int argc, char** argv) {
       for (const auto& [flag, value] : a.modes_options) seiche::app::parse_modes_option(flag, value, r);
       return seiche::app::run_modes(r);
     }
+    if (a.command == "resume") {
+      if (a.files.size() != 1) throw seiche::InputError("resume: give exactly one run folder");
+      if (!a.output.empty())
+        throw seiche::InputError("resume: --output is not an option of resume: the run goes on in its own folder");
+      seiche::app::resume_run(a.files[0], a.overrides, a.quiet);
+      return 0;
+    }
     if (a.command != "run" && a.command != "check")
       throw seiche::InputError("unknown command '" + a.command + "'\n\n" + usage());
     if (a.files.size() != 1) throw seiche::InputError(a.command + ": give exactly one scene file");
@@ -196,7 +210,13 @@ int main(int argc, char** argv) {
     }
     bool fixed = false;
     seiche::app::initial_dt(scene, fixed);  // reject a bad dt before writing anything
-    seiche::app::run_scene(scene, {a.output, a.quiet, a.overwrite});
+    seiche::app::RunOptions options;
+    options.output_dir = a.output;
+    options.quiet = a.quiet;
+    options.overwrite = a.overwrite;
+    options.scene_file = std::filesystem::absolute(a.files[0]).lexically_normal().string();
+    options.overrides = a.overrides;
+    seiche::app::run_scene(scene, options);
     return 0;
   } catch (const seiche::app::Interrupted& e) {
     std::cerr << "\nseiche: " << e.what() << "\n";

@@ -7,18 +7,28 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
 #include "seiche/core/errors.h"
 #include "seiche/core/output.h"
+#include "seiche/core/state.h"
 
 namespace seiche::app {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+std::string now_text() {
+  const std::time_t now = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return buf;
+}
 
 std::string clock_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "--:--:--";
@@ -35,7 +45,8 @@ std::string clock_text(double seconds) {
 // one slow or fast half second does not swing it.
 class Progress {
  public:
-  Progress(double t_end, bool quiet) : t_end_(t_end), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
+  Progress(double t_end, bool quiet, double t0, long step0)
+      : t_end_(t_end), quiet_(quiet), tty_(isatty(STDERR_FILENO)), last_step_(step0), last_t_(t0) {}
   void update(double t, long step, bool force = false) {
     if (quiet_) return;
     const auto now = Clock::now();
@@ -69,8 +80,8 @@ class Progress {
   bool printed_ = false;
   Clock::time_point start_ = Clock::now();
   Clock::time_point last_ = Clock::now();
-  long last_step_ = 0;
-  double last_t_ = 0.0;
+  long last_step_;
+  double last_t_;
   double avg_sim_rate_ = 0.0;
 };
 
@@ -197,11 +208,18 @@ void print_check(const Scene& scene, std::ostream& out) {
       << static_cast<long>(std::ceil(scene.common.t_end / dt - 1e-9)) << (fixed ? "" : " (estimate)") << "\n";
 }
 
+std::string checkpoint_path(const std::string& dir) { return dir + "/checkpoint.h5"; }
+std::string previous_checkpoint_path(const std::string& dir) { return dir + "/checkpoint.previous.h5"; }
+
 void run_scene(Scene& scene, const RunOptions& options) {
   bool fixed = false;
   double dt = initial_dt(scene, fixed);
-  const OutputFolder folder(options.output_dir, options.overwrite);
-  RunWriter writer(options.output_dir, scene.root.resolved_yaml(), scene.output.flush_interval_s);
+  const StateArchive* resume = options.resume;
+  const OutputFolder folder(options.output_dir, resume ? OutputFolder::Mode::resume
+                                                       : options.overwrite ? OutputFolder::Mode::overwrite
+                                                                           : OutputFolder::Mode::fresh);
+  RunWriter writer = resume ? RunWriter(options.output_dir, scene.output.flush_interval_s, *resume)
+                            : RunWriter(options.output_dir, scene.root.resolved_yaml(), scene.output.flush_interval_s);
   const StopSignals signals;
   if (!dealii_version().empty()) writer.put_text("dealii_version", dealii_version());
   writer.put_text("scene_kind", scene.kind);
@@ -209,10 +227,21 @@ void run_scene(Scene& scene, const RunOptions& options) {
   const double t_end = scene.common.t_end;
   const auto wall_start = Clock::now();
 
-  double t = 0.0;
-  long step = 0;
-  double next_series = 0.0;
-  double next_snapshot = 0.0;
+  // The loop's state: all a checkpoint needs beside the model's and the writer's.
+  double t = resume ? resume->scalar("loop.t") : 0.0;
+  long step = resume ? static_cast<long>(resume->scalar("loop.step")) : 0;
+  double next_series = resume ? resume->scalar("loop.next_series") : 0.0;
+  double next_snapshot = resume ? resume->scalar("loop.next_snapshot") : 0.0;
+  const double wall_before = resume ? resume->scalar("loop.wall_time") : 0.0;  // of the run's earlier parts (s)
+  std::string resumed = resume ? resume->text("loop.resumed") : std::string();
+  if (resume) {
+    model.restore_state(*resume, "model.");
+    std::ostringstream os;
+    os << (resumed.empty() ? "" : "; ") << "at t = " << t << " s, step " << step << " (" << now_text() << ")";
+    resumed += os.str();
+    writer.put_text("resumed", resumed);
+    writer.put_text("scene", scene.root.resolved_yaml());  // a later time.end
+  }
   const double eps = 1e-12 * t_end;
   const auto maybe_output = [&](bool last) {
     if (t >= next_series - eps || last) {
@@ -226,7 +255,42 @@ void run_scene(Scene& scene, const RunOptions& options) {
     }
   };
 
-  Progress progress(t_end, options.quiet);
+  // Checkpoints (output.checkpoint_interval of wall time, and at the end):
+  // the loop, the writer (flushed first) and the model, between two steps.
+  // One that cannot be written does not stop the run: a warning says so
+  // once, and no more are tried.
+  double checkpoint_interval = scene.output.checkpoint_interval_s;
+  auto last_checkpoint = Clock::now();
+  const auto write_loop_checkpoint = [&] {
+    StateArchive cp;
+    cp.put("loop.t", t);
+    cp.put("loop.step", static_cast<double>(step));
+    cp.put("loop.next_series", next_series);
+    cp.put("loop.next_snapshot", next_snapshot);
+    cp.put("loop.wall_time", wall_before + std::chrono::duration<double>(Clock::now() - wall_start).count());
+    cp.put_text("loop.resumed", resumed);
+    cp.put_text("scene.file", options.scene_file);
+    std::string overrides;
+    for (const std::string& o : options.overrides) overrides += o + "\n";
+    cp.put_text("scene.overrides", overrides);
+    cp.put_text("scene.resolved", scene.root.resolved_yaml());
+    writer.save_state(cp);
+    model.save_state(cp, "model.");
+    write_checkpoint(checkpoint_path(options.output_dir), previous_checkpoint_path(options.output_dir), cp);
+  };
+  const auto save_checkpoint = [&] {
+    try {
+      write_loop_checkpoint();
+    } catch (const std::exception& e) {
+      std::cerr << "\nseiche: warning: no checkpoint at t = " << t << " s: " << e.what()
+                << "; the run goes on without checkpoints\n";
+      checkpoint_interval = 0.0;
+    }
+    last_checkpoint = Clock::now();
+  };
+
+  Progress progress(t_end, options.quiet, t, step);
+  const long first_step = step;
   // A failure marks the run failed in /meta, flushes, and leaves as a
   // RunError (what, where, when); a failure in the time loop also puts what
   // the end-of-run analysis can say about the rows so far. A full disk may
@@ -262,8 +326,10 @@ void run_scene(Scene& scene, const RunOptions& options) {
     }
   };
   guarded("time loop", true, [&] {
-    model.start();  // settles the water (fluid.settle_time) before the first row
-    maybe_output(false);
+    if (!resume) {
+      model.start();  // settles the water (fluid.settle_time) before the first row
+      maybe_output(false);
+    }
     while (t < t_end - eps && !signals.received()) {
       if (!fixed) dt = scene.common.dt_safety * model.stable_dt();
       if (!(dt > 0.0) || !std::isfinite(dt))
@@ -274,16 +340,25 @@ void run_scene(Scene& scene, const RunOptions& options) {
       ++step;
       maybe_output(t >= t_end - eps);
       progress.update(t, step);
+      if (checkpoint_interval > 0.0 &&
+          std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= checkpoint_interval)
+        save_checkpoint();
     }
+    // The run's last state, so that an interrupted run goes on from where it
+    // stopped and a completed one can be extended (`seiche resume --set time.end=`).
+    if (checkpoint_interval > 0.0) save_checkpoint();
   });
   const int stop_signal = signals.received();  // one arriving after the loop does not relabel a finished run
   progress.update(t, step, true);
   progress.done();
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  if (!options.quiet && resume)
+    std::cerr << "resumed at " << resume->scalar("loop.t") << " s, step " << static_cast<long>(resume->scalar("loop.step"))
+              << "\n";
   guarded("end-of-run analysis", false, [&] {
     writer.put("n_steps", static_cast<double>(step), "1");
-    writer.put("wall_time_loop_s", wall, "s");
-    writer.put("wall_seconds_per_simulated_second", t > 0.0 ? wall / t : 0.0, "1");
+    writer.put("wall_time_loop_s", wall_before + wall, "s");
+    writer.put("wall_seconds_per_simulated_second", t > 0.0 ? (wall_before + wall) / t : 0.0, "1");
     ReportingMeta meta(writer);
     model.finish(meta, writer.times(), writer.series());
   });
@@ -303,8 +378,63 @@ void run_scene(Scene& scene, const RunOptions& options) {
     writer.flush();
   });
   if (!options.quiet)
-    std::cerr << "completed " << step << " steps to t = " << t << " s in " << clock_text(wall) << " ("
-              << (wall > 0 ? step / wall : 0.0) << " steps/s); output " << writer.file_path() << "\n";
+    std::cerr << "completed " << step - first_step << " steps to t = " << t << " s in " << clock_text(wall) << " ("
+              << (wall > 0 ? (step - first_step) / wall : 0.0) << " steps/s); output " << writer.file_path() << "\n";
+}
+
+void resume_run(const std::string& dir, const std::vector<std::string>& overrides, bool quiet) {
+  for (const std::string& o : overrides)
+    if (o.rfind("time.end=", 0) != 0)
+      throw InputError("resume: --set " + o + ": only time.end may be changed when a run is resumed");
+  namespace fs = std::filesystem;
+  const std::string last = checkpoint_path(dir), previous = previous_checkpoint_path(dir);
+  if (!fs::is_regular_file(fs::path(dir) / "run.h5")) throw InputError("resume: '" + dir + "' holds no run (run.h5)");
+  if (!fs::exists(last) && !fs::exists(previous))
+    throw InputError("resume: '" + dir + "' holds no checkpoint (checkpoint.h5): the run stopped before its first "
+                     "(output.checkpoint_interval of wall time), or had output.checkpoint_interval: 0");
+  StateArchive cp;
+  try {
+    cp = read_checkpoint(last);
+  } catch (const RunError& e) {
+    if (!fs::exists(previous)) throw InputError("resume: " + std::string(e.what()));
+    std::cerr << "seiche: warning: " << e.what() << "; resuming from the one before it\n";
+    try {
+      cp = read_checkpoint(previous);
+    } catch (const RunError& e2) {
+      throw InputError("resume: " + std::string(e2.what()));
+    }
+  }
+  const std::string file = cp.text("scene.file");
+  std::vector<std::string> given;
+  {
+    std::stringstream ss(cp.text("scene.overrides"));
+    for (std::string line; std::getline(ss, line);) given.push_back(line);
+  }
+  if (!fs::is_regular_file(file))
+    throw InputError("resume: the run's scene file '" + file + "' is not there any more; resume needs it as it was");
+  Scene started = load_scene(file, given);
+  if (started.root.resolved_yaml() != cp.text("scene.resolved"))
+    throw InputError("resume: the scene file '" + file + "' has changed since the run started; resume needs it as it was");
+  std::vector<std::string> all = given;
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  Scene scene = overrides.empty() ? std::move(started) : load_scene(file, all);
+  const double t = cp.scalar("loop.t");
+  if (!(scene.common.t_end > t * (1.0 + 1e-12))) {
+    std::ostringstream os;
+    os << "resume: the run in '" << dir << "' is at t = " << t << " s and its time.end is " << scene.common.t_end
+       << " s: " << (overrides.empty() ? "it is complete; give --set time.end=T with T > t to extend it"
+                                        : "give a time.end after it");
+    throw InputError(os.str());
+  }
+  bool fixed = false;
+  initial_dt(scene, fixed);
+  RunOptions options;
+  options.output_dir = dir;
+  options.quiet = quiet;
+  options.scene_file = file;
+  options.overrides = all;
+  options.resume = &cp;
+  run_scene(scene, options);
 }
 
 }  // namespace seiche::app

@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "scene.h"
 
@@ -15,7 +16,17 @@ struct RunOptions {
   std::string output_dir;
   bool quiet = false;
   bool overwrite = false;  ///< replace a finished run in output_dir
+  /// The scene as given (absolute file path and --set overrides), kept in
+  /// the run's checkpoints for `seiche resume`.
+  std::string scene_file;
+  std::vector<std::string> overrides;
+  /// A resumed run: the checkpoint it goes on from (null for a new run).
+  const StateArchive* resume = nullptr;
 };
+
+/// DIR/checkpoint.h5 (the last checkpoint) and the one before it.
+std::string checkpoint_path(const std::string& dir);
+std::string previous_checkpoint_path(const std::string& dir);
 
 /// The run stopped on SIGINT or SIGTERM after finishing its step and writing
 /// everything (status "interrupted ..."); main exits with 128 + signal.
@@ -30,6 +41,13 @@ struct Interrupted : std::runtime_error {
 /// at once). Claims the output folder first (OutputFolder: InputError if it
 /// is in use, or holds a run and overwrite is false).
 void run_scene(Scene& scene, const RunOptions& options);
+
+/// `seiche resume DIR`: goes on with the run in DIR from its last checkpoint
+/// (the one before it if the last does not read), with the scene it was
+/// started with; `overrides` may only set time.end (a later end extends a
+/// completed run). InputError (exit 2, nothing written) when DIR holds no
+/// checkpoint, the scene file has changed, or the end is not after it.
+void resume_run(const std::string& dir, const std::vector<std::string>& overrides, bool quiet);
 
 /// The dt the run would start with and whether it is fixed (for `check`).
 double initial_dt(const Scene& scene, bool& fixed);

@@ -49,6 +49,7 @@ OutputSettings read_output(const ConfigNode& root, double t_end) {
     } else {
       o.flush_interval_s = out->number("flush_interval", 5.0, Range::positive());
     }
+    o.checkpoint_interval_s = out->number("checkpoint_interval", o.checkpoint_interval_s, Range::non_negative());
   }
   return o;
 }

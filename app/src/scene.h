@@ -17,6 +17,7 @@ struct OutputSettings {
   double timeseries_interval = 0.0;  ///< s; 0 = every step
   double snapshot_interval = 0.05;   ///< s; 0 = no snapshots
   double flush_interval_s = 5.0;     ///< wall seconds between flushes
+  double checkpoint_interval_s = 60.0;  ///< wall seconds between checkpoints; 0 = none
 };
 
 struct Scene {

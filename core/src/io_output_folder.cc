@@ -33,7 +33,8 @@ std::string in_use_message(const std::string& dir, int fd) {
 
 }  // namespace
 
-OutputFolder::OutputFolder(const std::string& dir, bool overwrite) {
+OutputFolder::OutputFolder(const std::string& dir, Mode mode) {
+  const bool overwrite = mode == Mode::overwrite;
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path d(dir);
@@ -50,7 +51,11 @@ OutputFolder::OutputFolder(const std::string& dir, bool overwrite) {
     }
   }
   const fs::path h5 = d / "run.h5";
-  if (fs::exists(h5, ec)) {
+  if (mode == Mode::resume) {
+    if (!fs::is_regular_file(h5, ec)) throw InputError("resume: '" + dir + "' holds no run (run.h5)");
+    if (::access(h5.c_str(), W_OK) != 0)
+      throw InputError("resume: '" + h5.string() + "' cannot be written: " + std::strerror(errno));
+  } else if (fs::exists(h5, ec)) {
     if (!fs::is_regular_file(h5, ec))
       throw InputError("--output: '" + h5.string() + "' exists and is not a file; remove it or choose another folder");
     if (!overwrite)

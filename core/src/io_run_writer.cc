@@ -19,6 +19,7 @@
 #include "seiche/core/errors.h"
 #include "seiche/core/format.h"
 #include "seiche/core/output.h"
+#include "seiche/core/state.h"
 #include "seiche_git_revision.h"  // generated at build time (cmake/git_revision.cmake)
 
 namespace seiche {
@@ -75,6 +76,42 @@ struct RunWriter::Impl {
   std::map<std::string, std::vector<SnapshotRecord>> snapshots;  // by snapshot name
 
   static constexpr hsize_t kChunk = 4096;  // values per chunk of a time series
+
+  // The file format of HDF5 1.8 and later, so that /meta keeps its
+  // attributes in dense storage: a resolved scene larger than the 64 KiB
+  // that compact attribute storage allows (a long polygon wall) still fits.
+  // No HDF5 file lock, so that h5py, `seiche plot` and ParaView can read a
+  // running run up to its last flush. Two runs never share the file: the
+  // output folder's own lock (.seiche.lock) refuses the second.
+  static H5Handle file_access() {
+    H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
+    check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
+    return fapl;
+  }
+
+  // A resumed run's series: its first `rows` values read back, the rest of
+  // the dataset (rows flushed after the checkpoint) cut off.
+  void reopen_series(Series& s, hsize_t rows) {
+    s.dataset = H5Handle(H5Dopen2(timeseries, s.name.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2 /timeseries/" + s.name);
+    H5Handle space(H5Dget_space(s.dataset), H5Sclose);
+    hsize_t n = 0;
+    if (H5Sget_simple_extent_dims(space, &n, nullptr) != 1) h5::fail("H5Sget_simple_extent_dims /timeseries/" + s.name);
+    if (n < rows)
+      throw RunError("run.h5 holds " + std::to_string(n) + " rows of '" + s.name + "', the checkpoint counts " +
+                     std::to_string(rows));
+    s.values.resize(rows);
+    if (rows > 0) {
+      hsize_t start[1] = {0}, count[1] = {rows};
+      check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), "H5Sselect_hyperslab");
+      H5Handle memspace(H5Screate_simple(1, count, nullptr), H5Sclose);
+      check(H5Dread(s.dataset, H5T_NATIVE_DOUBLE, memspace, space, H5P_DEFAULT, s.values.data()),
+            "H5Dread /timeseries/" + s.name);
+    }
+    hsize_t size[1] = {rows};
+    check(H5Dset_extent(s.dataset, size), "H5Dset_extent /timeseries/" + s.name);
+    s.written = rows;
+  }
 
   // Components a field is stored with: 2D vectors get a zero z, so that
   // ParaView reads them as vectors.
@@ -206,15 +243,7 @@ RunWriter::RunWriter(const std::string& dir, const std::string& resolved_scene, 
   impl_->flush_interval_s = flush_interval_s;
   impl_->ensure_space(static_cast<double>(resolved_scene.size()) + 64.0 * 1024.0, "creating run.h5");
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  // The file format of HDF5 1.8 and later, so that /meta keeps its
-  // attributes in dense storage: a resolved scene larger than the 64 KiB
-  // that compact attribute storage allows (a long polygon wall) still fits.
-  H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
-  // No HDF5 file lock, so that h5py, `seiche plot` and ParaView can read a
-  // running run up to its last flush. Two runs never share the file: the
-  // output folder's own lock (.seiche.lock) refuses the second.
-  check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
+  const H5Handle fapl = Impl::file_access();
   impl_->file = H5Handle(H5Fcreate(file_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose,
                          "H5Fcreate " + file_path());
   H5Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
@@ -233,6 +262,112 @@ RunWriter::RunWriter(const std::string& dir, const std::string& resolved_scene, 
   impl_->time.units = "s";
   impl_->create_dataset(impl_->time);
   check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "H5Fflush");
+}
+
+namespace {
+// One snapshot record per line: name, group, time, points, quads, then the
+// point and the cell fields as name:components lists (',' between).
+std::string fields_text(const std::vector<std::pair<std::string, int>>& fields) {
+  std::string t;
+  for (const auto& [name, c] : fields) t += (t.empty() ? "" : ",") + name + ":" + std::to_string(c);
+  return t.empty() ? "-" : t;
+}
+std::vector<std::pair<std::string, int>> parse_fields(const std::string& t) {
+  std::vector<std::pair<std::string, int>> out;
+  if (t == "-") return out;
+  std::stringstream ss(t);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto colon = item.rfind(':');
+    if (colon == std::string::npos) throw RunError("the checkpoint's snapshot field '" + item + "' has no components");
+    out.emplace_back(item.substr(0, colon), std::stoi(item.substr(colon + 1)));
+  }
+  return out;
+}
+}  // namespace
+
+void RunWriter::save_state(StateArchive& out) {
+  SEICHE_CHECK(!impl_->in_row, "a checkpoint is taken between rows");
+  flush();
+  const auto& I = *impl_;
+  out.put("writer.rows", static_cast<double>(I.time.values.size()));
+  std::string series;
+  for (const auto& s : I.series) series += s.name + "\t" + s.units + "\n";
+  out.put_text("writer.series", series);
+  std::ostringstream snaps;
+  snaps.precision(17);
+  for (const auto& [name, records] : I.snapshots)
+    for (const auto& r : records)
+      snaps << name << "\t" << r.group << "\t" << r.time << "\t" << r.n_points << "\t" << r.n_quads << "\t"
+            << fields_text(r.point_fields) << "\t" << fields_text(r.cell_fields) << "\n";
+  out.put_text("writer.snapshots", snaps.str());
+}
+
+RunWriter::RunWriter(const std::string& dir, double flush_interval_s, const StateArchive& checkpoint)
+    : impl_(std::make_unique<Impl>()) {
+  auto& I = *impl_;
+  I.dir = dir;
+  I.flush_interval_s = flush_interval_s;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const H5Handle fapl = Impl::file_access();
+  I.file = H5Handle(H5Fopen(file_path().c_str(), H5F_ACC_RDWR, fapl), H5Fclose, "H5Fopen " + file_path());
+  I.meta = H5Handle(H5Gopen2(I.file, "/meta", H5P_DEFAULT), H5Gclose, "H5Gopen2 /meta");
+  I.timeseries = H5Handle(H5Gopen2(I.file, "/timeseries", H5P_DEFAULT), H5Gclose, "H5Gopen2 /timeseries");
+  I.fields = H5Handle(H5Gopen2(I.file, "/fields", H5P_DEFAULT), H5Gclose, "H5Gopen2 /fields");
+  const hsize_t rows = static_cast<hsize_t>(checkpoint.scalar("writer.rows"));
+  I.time.name = "time";
+  I.time.units = "s";
+  I.reopen_series(I.time, rows);
+  std::stringstream series(checkpoint.text("writer.series"));
+  for (std::string line; std::getline(series, line);) {
+    Series s;
+    const auto tab = line.find('\t');
+    s.name = line.substr(0, tab);
+    s.units = tab == std::string::npos ? "" : line.substr(tab + 1);
+    I.reopen_series(s, rows);
+    I.index[s.name] = I.series.size();
+    I.series.push_back(std::move(s));
+  }
+  I.first_row_done = rows > 0;
+  std::stringstream snaps(checkpoint.text("writer.snapshots"));
+  for (std::string line; std::getline(snaps, line);) {
+    std::stringstream ls(line);
+    std::string name, group, time, points, quads, pf, cf;
+    std::getline(ls, name, '\t');
+    std::getline(ls, group, '\t');
+    std::getline(ls, time, '\t');
+    std::getline(ls, points, '\t');
+    std::getline(ls, quads, '\t');
+    std::getline(ls, pf, '\t');
+    std::getline(ls, cf, '\t');
+    I.snapshots[name].push_back({group, std::stod(time), static_cast<std::size_t>(std::stoull(points)),
+                                 static_cast<std::size_t>(std::stoull(quads)), parse_fields(pf), parse_fields(cf)});
+  }
+  // Snapshots written after the checkpoint are dropped: /fields/<name>/<k>
+  // for k at or past the checkpoint's count of <name>.
+  H5G_info_t info;
+  check(H5Gget_info(I.fields, &info), "H5Gget_info /fields");
+  std::vector<std::string> kinds;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    char buf[256] = {0};
+    if (H5Lget_name_by_idx(I.fields, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT) < 0)
+      h5::fail("H5Lget_name_by_idx /fields");
+    kinds.emplace_back(buf);
+  }
+  for (const std::string& kind : kinds) {
+    const auto it = I.snapshots.find(kind);
+    const std::size_t keep = it == I.snapshots.end() ? 0 : it->second.size();
+    H5Handle g(H5Gopen2(I.fields, kind.c_str(), H5P_DEFAULT), H5Gclose, "H5Gopen2 /fields/" + kind);
+    for (std::size_t k = keep;; ++k) {
+      char idx[16];
+      std::snprintf(idx, sizeof idx, "%06zu", k);
+      if (H5Lexists(g, idx, H5P_DEFAULT) <= 0) break;
+      check(H5Ldelete(g, idx, H5P_DEFAULT), "H5Ldelete /fields/" + kind + "/" + idx);
+    }
+  }
+  write_string_attribute(I.meta, "status", "running");
+  check(H5Fflush(I.file, H5F_SCOPE_GLOBAL), "H5Fflush");
+  for (const auto& [name, records] : I.snapshots) I.write_xdmf(name);
 }
 
 RunWriter::~RunWriter() {

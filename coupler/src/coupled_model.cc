@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "seiche/core/errors.h"
+#include "seiche/core/state.h"
 #include "seiche/coupler/geometry.h"
 
 namespace seiche::coupling {
@@ -369,6 +370,42 @@ void CoupledModel::accept() {
   StepTiming::time(timing_.structure, [&] {
     for (auto& p : structures_) p.structure->accept_step();
   });
+}
+
+void CoupledModel::save_state(StateArchive& out, const std::string& p) const {
+  if (!fluid_.model) throw RunError("a coupled run whose fluid is not a model cannot be checkpointed");
+  fluid_.model->save_state(out, p + "fluid.");
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    const std::string q = p + "structure" + std::to_string(k) + ".";
+    structures_[k].structure->save_state(out, q);
+    std::vector<double> loads;
+    for (const NodalLoad& l : loads_[k]) loads.insert(loads.end(), {static_cast<double>(l.node), l.force.x(), l.force.y()});
+    out.put(q + "contact_loads", loads);
+  }
+  const EnergyBudget& e = energy_;
+  out.put(p + "energy", std::vector<double>{e.work_gravity_fluid, e.work_table_fluid, e.work_contact_fluid,
+                                            e.work_contact_structures, e.work_pressure_structures});
+}
+
+void CoupledModel::restore_state(const StateArchive& in, const std::string& p) {
+  if (!fluid_.model) throw RunError("a coupled run whose fluid is not a model cannot be restored");
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    const std::string q = p + "structure" + std::to_string(k) + ".";
+    structures_[k].structure->restore_state(in, q);
+    const std::vector<double>& loads = in.get(q + "contact_loads");
+    if (loads.size() % 3 != 0) throw RunError("the checkpoint's '" + q + "contact_loads' is not (node, fx, fy) triples");
+    loads_[k].clear();
+    for (std::size_t i = 0; i < loads.size(); i += 3)
+      loads_[k].push_back({static_cast<int>(loads[i]), Vec2(loads[i + 1], loads[i + 2])});
+  }
+  fluid_.model->restore_state(in, p + "fluid.");
+  const std::vector<double>& e = in.get(p + "energy", 5);
+  energy_.work_gravity_fluid = e[0];
+  energy_.work_table_fluid = e[1];
+  energy_.work_contact_fluid = e[2];
+  energy_.work_contact_structures = e[3];
+  energy_.work_pressure_structures = e[4];
+  set_barriers();  // as accept() left them: the water's walls where the structures now are
 }
 
 void CoupledModel::record(TimeSeriesSink& out) const {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "seiche/core/errors.h"
+#include "seiche/core/state.h"
 #include "seiche/coupler/geometry.h"
 
 namespace seiche::coupling {
@@ -79,5 +80,14 @@ void RigidWall::compliance(const std::vector<NodalLoad>&, std::vector<Vec2>& du)
 }
 
 void RigidWall::accept_step() { d_old_ = d_new_; }
+
+void RigidWall::save_state(StateArchive& out, const std::string& p) const {
+  out.put(p + "motion", std::vector<Vec2>{d_old_, d_new_, v_new_, a_new_});
+}
+
+void RigidWall::restore_state(const StateArchive& in, const std::string& p) {
+  const std::vector<Vec2> m = in.vec2(p + "motion", 4);
+  d_old_ = m[0], d_new_ = m[1], v_new_ = m[2], a_new_ = m[3];
+}
 
 }  // namespace seiche::coupling

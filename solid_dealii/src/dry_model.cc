@@ -2,8 +2,10 @@
 // fluid, no contact), driven by the application's time loop.
 #include <limits>
 #include <ostream>
+#include <string>
 
 #include "seiche/core/config.h"
+#include "seiche/core/state.h"
 #include "seiche/solid/solid.h"
 
 namespace seiche::solid {
@@ -38,6 +40,12 @@ class DryModel final : public Model {
   void finish(MetaSink& meta, const std::vector<double>& time,
               const std::vector<std::pair<std::string, std::vector<double>>>& series) const override {
     for (const auto& p : plates_) p->finish(meta, time, series);
+  }
+  void save_state(StateArchive& out, const std::string& prefix) const override {
+    for (std::size_t k = 0; k < plates_.size(); ++k) plates_[k]->save_state(out, prefix + "plate" + std::to_string(k) + ".");
+  }
+  void restore_state(const StateArchive& in, const std::string& prefix) override {
+    for (std::size_t k = 0; k < plates_.size(); ++k) plates_[k]->restore_state(in, prefix + "plate" + std::to_string(k) + ".");
   }
 
  private:

@@ -35,6 +35,24 @@ inline std::vector<double> read_dataset(const std::string& file, const std::stri
   return v;
 }
 
+/// The names of the links in group `path` ("/timeseries"), by name.
+inline std::vector<std::string> list_group(const std::string& file, const std::string& path) {
+  std::vector<std::string> names;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return names;
+  const hid_t g = H5Gopen2(f, path.c_str(), H5P_DEFAULT);
+  H5G_info_t info;
+  if (g >= 0 && H5Gget_info(g, &info) >= 0)
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+      char buf[512] = {0};
+      if (H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT) >= 0)
+        names.emplace_back(buf);
+    }
+  if (g >= 0) H5Gclose(g);
+  H5Fclose(f);
+  return names;
+}
+
 /// The text attribute `name` of /meta ("status"), empty if missing.
 inline std::string read_meta_text(const std::string& file, const std::string& name) {
   std::string s;

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -398,6 +399,127 @@ TEST(Runs, SigkillLeavesAReadableRun) {
     std::fflush(stdout);  // before the next fork copies the buffer
     std::filesystem::remove_all(dir);
   }
+}
+
+// `seiche resume` (issue 13, "Restart"): a coupled run killed by SIGKILL
+// after a checkpoint and resumed gives, on one thread, every time series of
+// the uninterrupted run to the bit, and run.h5 says where it resumed. Two
+// scenes: the plate in water (plate solver, contact, ghosts) and the rigid
+// wall in a low-dissipation water with every carried array switched on
+// (shifting, gradient correction, surface hold, energy terms).
+TEST(Runs, AKilledRunResumedRepeatsTheUninterruptedRun) {
+  struct Case {
+    std::string scene, sets;
+  };
+  const std::vector<Case> cases = {
+      {"wet_free_vibration.yaml", "fluid.dx=0.006 time.end=0.4"},
+      {"rigid_plate_oscillating.yaml",
+       "fluid.dx=0.006 time.end=0.8 fluid.viscosity.alpha=0.02 fluid.viscosity.beta=0 fluid.xsph=0 "
+       "fluid.density_diffusion.delta=0.1 fluid.free_surface=no_tension fluid.shifting=fickian "
+       "fluid.gradient_correction=kernel fluid.energy_terms=true coupling.rigid_walls[0].motion.frequency=2.0"},
+  };
+  for (const Case& c : cases) {
+    const auto dir = scratch("resume");
+    std::vector<std::string> args = {"run", SEICHE_SOURCE_DIR "/configs/" + c.scene};
+    std::istringstream sets(c.sets + " fluid.threads=1 output.timeseries_interval=0 output.snapshot_interval=0.05");
+    for (std::string s; sets >> s;) args.insert(args.end(), {"--set", s});
+    args.push_back("--quiet");
+    // The uninterrupted run.
+    std::vector<std::string> whole = args;
+    whole.insert(whole.end(), {"--output", (dir / "whole").string(), "--set", "output.checkpoint_interval=0"});
+    int status = 0;
+    const pid_t pid_whole = spawn_seiche(whole, dir);
+    ASSERT_TRUE(reap_within(pid_whole, 120, status) && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << c.scene << ": " << slurp(dir / "stderr.txt");
+    // The same, checkpointed often, killed after its second checkpoint.
+    const auto out = dir / "killed";
+    std::vector<std::string> killed = args;
+    killed.insert(killed.end(), {"--output", out.string(), "--set", "output.checkpoint_interval=0.2", "--set",
+                                 "output.flush_interval=0.1"});
+    const pid_t pid = spawn_seiche(killed, dir);
+    ASSERT_GT(pid, 0);
+    ChildGuard guard{pid};
+    bool checkpointed = false;
+    for (int i = 0; i < 600 && !checkpointed; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      checkpointed = std::filesystem::exists(out / "checkpoint.previous.h5");
+    }
+    ASSERT_TRUE(checkpointed) << c.scene << ": " << slurp(dir / "stderr.txt");
+    ASSERT_EQ(kill(pid, SIGKILL), 0);
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    guard.reaped = true;
+    if (WIFEXITED(status)) {  // it finished first: the test would prove nothing
+      ADD_FAILURE() << c.scene << ": the run ended before it was killed; make it longer";
+      continue;
+    }
+    const std::string h5 = (out / "run.h5").string(), ref = (dir / "whole" / "run.h5").string();
+    const double t_killed = read_series(h5, "time").back();
+    const auto r = run_seiche("resume '" + out.string() + "' --quiet", dir);
+    ASSERT_EQ(r.code, 0) << c.scene << ": " << r.err;
+    EXPECT_EQ(read_meta_text(h5, "status"), "completed");
+    EXPECT_NE(read_meta_text(h5, "resumed").find("at t = "), std::string::npos);
+    const auto names = list_group(ref, "/timeseries");
+    ASSERT_EQ(list_group(h5, "/timeseries"), names);
+    const auto t = read_series(h5, "time");
+    EXPECT_LT(t_killed, t.back()) << c.scene;
+    for (const std::string& name : names) {
+      const auto a = read_series(ref, name), b = read_series(h5, name);
+      ASSERT_EQ(a.size(), b.size()) << c.scene << ": " << name;
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::memcmp(&a[i], &b[i], sizeof(double)) != 0) ++differ;
+      EXPECT_EQ(differ, 0u) << c.scene << ": " << name << " differs on " << differ << " of " << a.size() << " rows";
+    }
+    EXPECT_EQ(list_group(h5, "/fields/particles"), list_group(ref, "/fields/particles")) << c.scene;
+  }
+}
+
+// A completed run goes on to a later end with `resume --set time.end=`; and
+// what resume refuses (exit 2, run.h5 untouched): a complete run with no
+// new end, a setting other than time.end, a folder without a checkpoint, and
+// a scene file changed since the run started.
+TEST(Runs, ResumeExtendsACompletedRunAndRefusesWhatItCannotContinue) {
+  const auto dir = scratch("resume_extend");
+  const std::string scene = write_scene(dir, "dry.yaml", slurp(SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml"));
+  const auto out = dir / "out";
+  const std::string h5 = (out / "run.h5").string();
+  auto r = run_seiche("run '" + scene + "' --output '" + out.string() + "' --set time.end=0.02 --quiet", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto before = read_series(h5, "tip_displacement_x");
+  r = run_seiche("resume '" + out.string() + "' --quiet", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("it is complete; give --set time.end=T"), std::string::npos) << r.err;
+  r = run_seiche("resume '" + out.string() + "' --set solid.plates[0].thickness=0.01", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("only time.end may be changed"), std::string::npos) << r.err;
+  r = run_seiche("resume '" + out.string() + "' --set time.end=0.04 --quiet", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_meta_text(h5, "status"), "completed");
+  const auto t = read_series(h5, "time");
+  const auto x = read_series(h5, "tip_displacement_x");
+  EXPECT_NEAR(t.back(), 0.04, 1e-12);
+  ASSERT_GT(x.size(), before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(x[i], before[i]) << "row " << i;
+  EXPECT_NE(read_meta_text(h5, "scene").find("end: 0.04"), std::string::npos);
+  // A comment is not a change (the scene resolves the same); a value is.
+  std::string text = slurp(scene);
+  std::ofstream(scene) << text << "# a comment\n";
+  r = run_seiche("resume '" + out.string() + "' --set time.end=0.05 --quiet", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  text.replace(text.find("youngs_modulus: 1.0e7"), 21, "youngs_modulus: 1.1e7");
+  std::ofstream(scene) << text;
+  r = run_seiche("resume '" + out.string() + "' --set time.end=0.06", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("has changed since the run started"), std::string::npos) << r.err;
+  EXPECT_NEAR(read_series(h5, "time").back(), 0.05, 1e-12);
+  const auto none = dir / "none";
+  r = run_seiche("run '" + scene + "' --output '" + none.string() +
+                     "' --set time.end=0.01 --set output.checkpoint_interval=0 --quiet",
+                 dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_seiche("resume '" + none.string() + "' --set time.end=0.02", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("holds no checkpoint"), std::string::npos) << r.err;
 }
 
 // The scene a run stores in /meta (every default written out) is itself a

@@ -13,6 +13,8 @@
 
 namespace seiche {
 
+class StateArchive;  // state.h
+
 /// The suffix of a structure's time-series names: none for the first
 /// structure (`tip_displacement_x`), `_<name>` for the others
 /// (`tip_displacement_x_gate`). Plates and the coupler's per-structure
@@ -68,6 +70,12 @@ class Model {
                       const std::vector<std::pair<std::string, std::vector<double>>>& series) const {
     (void)meta; (void)time; (void)series;
   }
+  /// Between two steps: puts under `prefix` everything the next steps read
+  /// (`seiche resume`, state.h); restore_state() sets it back on a model the
+  /// same scene built, so that the run goes on to the bit as it would have.
+  /// A model that cannot be checkpointed says so (RunError).
+  virtual void save_state(StateArchive& out, const std::string& prefix) const;
+  virtual void restore_state(const StateArchive& in, const std::string& prefix);
 };
 
 }  // namespace seiche

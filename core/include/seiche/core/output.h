@@ -33,7 +33,11 @@ namespace seiche {
 /// lock the system releases when the process ends, however it ends).
 class OutputFolder {
  public:
-  OutputFolder(const std::string& dir, bool overwrite);
+  /// fresh: the folder must not hold a run; overwrite: a run in it is
+  /// replaced (its sidecars removed); resume: it must hold the run to go on
+  /// with, and nothing is removed.
+  enum class Mode { fresh, overwrite, resume };
+  OutputFolder(const std::string& dir, Mode mode);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
@@ -46,6 +50,10 @@ class RunWriter final : public TimeSeriesSink, public MetaSink {
  public:
   /// Creates DIR (if needed) and DIR/run.h5 (overwriting), writes /meta basics.
   RunWriter(const std::string& dir, const std::string& resolved_scene, double flush_interval_s = 5.0);
+  /// Reopens DIR/run.h5 of a run resumed from `checkpoint` (save_state):
+  /// rows and snapshots written after it are dropped, those before it are
+  /// read back, and /meta status is `running` again.
+  RunWriter(const std::string& dir, double flush_interval_s, const StateArchive& checkpoint);
   ~RunWriter() override;
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
@@ -65,6 +73,10 @@ class RunWriter final : public TimeSeriesSink, public MetaSink {
   /// Append buffered rows to the file and H5Fflush. Called automatically by
   /// end_row() every flush_interval_s of wall time.
   void flush();
+
+  /// The writer's part of a checkpoint: its rows and snapshots so far, which
+  /// it flushes first, so that run.h5 holds everything the checkpoint counts.
+  void save_state(StateArchive& out);
 
   /// Recorded series so far (for Model::finish and end-of-run analysis).
   const std::vector<double>& times() const;

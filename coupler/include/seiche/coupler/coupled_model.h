@@ -105,6 +105,10 @@ class CoupledModel final : public Model {
   void describe(std::ostream& os) const override;
   void finish(MetaSink& meta, const std::vector<double>& time,
               const std::vector<std::pair<std::string, std::vector<double>>>& series) const override;
+  /// The water, every structure, and the coupler's own carry-over (last
+  /// step's contact loads, the energy budget's sums).
+  void save_state(StateArchive& out, const std::string& prefix) const override;
+  void restore_state(const StateArchive& in, const std::string& prefix) override;
 
   /// The coupler's own dt limit (s): tunnelling_fraction * thickness / speed.
   double coupler_dt_limit() const;

@@ -23,7 +23,12 @@
 #include <string>
 #include <vector>
 
+#include "seiche/core/errors.h"
 #include "seiche/core/types.h"
+
+namespace seiche {
+class StateArchive;  // core/state.h
+}  // namespace seiche
 
 namespace seiche::coupling {
 
@@ -95,6 +100,16 @@ class Structure {
   }
   /// Make the trial state the accepted state.
   virtual void accept_step() = 0;
+  /// Its accepted state between steps, for `seiche resume` (core/state.h;
+  /// as Model::save_state). A structure that cannot be checkpointed says so.
+  virtual void save_state(StateArchive& out, const std::string& prefix) const {
+    (void)out;
+    throw RunError("structure '" + name() + "' (" + prefix + ") cannot be checkpointed");
+  }
+  virtual void restore_state(const StateArchive& in, const std::string& prefix) {
+    (void)in;
+    throw RunError("structure '" + name() + "' (" + prefix + ") cannot be restored from a checkpoint");
+  }
 };
 
 /// A straight segment (current positions) that fluid pairs must not cross:

@@ -53,6 +53,8 @@ class RigidWall final : public Structure {
   void solve_step(double t, double dt, const std::vector<NodalLoad>& loads) override;
   void compliance(const std::vector<NodalLoad>& loads, std::vector<Vec2>& du) const override;
   void accept_step() override;
+  void save_state(StateArchive& out, const std::string& prefix) const override;
+  void restore_state(const StateArchive& in, const std::string& prefix) override;
 
   const RigidMotion& motion() const { return motion_; }
   /// Polygon corners at t = 0 (before any edge splitting).

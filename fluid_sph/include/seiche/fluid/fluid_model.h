@@ -56,6 +56,9 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   void describe(std::ostream& os) const override;
   void finish(MetaSink& meta, const std::vector<double>& time,
               const std::vector<std::pair<std::string, std::vector<double>>>& series) const override;
+  /// Between steps: the particles and what the next step reads (checkpoint.cc).
+  void save_state(StateArchive& out, const std::string& prefix) const override;
+  void restore_state(const StateArchive& in, const std::string& prefix) override;
 
   // --- seiche::coupling::ParticleSystem (fluid_sph/src/coupling_adapter.cc) ---
   std::size_t n_particles() const override { return pos_.size(); }

@@ -146,6 +146,9 @@ class PlateSystem : public Model, public coupling::Structure {
   void describe(std::ostream& os) const override;
   void finish(MetaSink& meta, const std::vector<double>& time,
               const std::vector<std::pair<std::string, std::vector<double>>>& series) const override;
+  /// The accepted state, for Model and for coupling::Structure (checkpoint.cc).
+  void save_state(StateArchive& out, const std::string& prefix) const override;
+  void restore_state(const StateArchive& in, const std::string& prefix) override;
 
   // --- coupling::Structure (coupled run), in coupling_adapter.cc ---
   std::string name() const override;
