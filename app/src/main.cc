@@ -37,9 +37,10 @@ const Command kCommands[] = {
      "  seiche resume DIR [--set time.end=T] [--quiet]\n"
      "      go on with the run in DIR from its last checkpoint (DIR/checkpoint.h5,\n"
      "      written every output.checkpoint_interval of wall time and at the run's end):\n"
-     "      a run that was killed, interrupted or failed goes on exactly as it would\n"
-     "      have; a completed one is extended to a later time.end, the only value\n"
-     "      that may change. The scene file must be as it was\n"},
+     "      a run that was killed or interrupted goes on exactly as it would have (a\n"
+     "      failed one from its last checkpoint before the failure); a completed one\n"
+     "      is extended to a later time.end, the only value that may change. The\n"
+     "      scene file must be as it was\n"},
     {"check",
      "  seiche check SCENE.yaml [--set key.path=value ...]\n"
      "      validate the scene and print it as resolved, with derived numbers\n"},

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <iostream>
 #include <filesystem>
 #include <limits>
@@ -22,13 +21,6 @@ namespace seiche::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string now_text() {
-  const std::time_t now = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return buf;
-}
 
 std::string clock_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "--:--:--";
@@ -208,9 +200,6 @@ void print_check(const Scene& scene, std::ostream& out) {
       << static_cast<long>(std::ceil(scene.common.t_end / dt - 1e-9)) << (fixed ? "" : " (estimate)") << "\n";
 }
 
-std::string checkpoint_path(const std::string& dir) { return dir + "/checkpoint.h5"; }
-std::string previous_checkpoint_path(const std::string& dir) { return dir + "/checkpoint.previous.h5"; }
-
 void run_scene(Scene& scene, const RunOptions& options) {
   bool fixed = false;
   double dt = initial_dt(scene, fixed);
@@ -218,30 +207,43 @@ void run_scene(Scene& scene, const RunOptions& options) {
   const OutputFolder folder(options.output_dir, resume ? OutputFolder::Mode::resume
                                                        : options.overwrite ? OutputFolder::Mode::overwrite
                                                                            : OutputFolder::Mode::fresh);
+  Model& model = *scene.model;
+  const double t_end = scene.common.t_end;
+
+  // The loop's state: all a checkpoint needs beside the model's and the writer's.
+  double t = 0.0;
+  long step = 0;
+  double next_series = 0.0;
+  double next_snapshot = 0.0;
+  double wall_before = 0.0;  // of the run's earlier parts (s)
+  std::string resumed;       // where it was resumed, "at t = ..." for each
+  if (resume) {
+    // A checkpoint that does not fit the scene is refused before run.h5 is touched.
+    try {
+      t = resume->scalar("loop.t");
+      step = static_cast<long>(resume->scalar("loop.step"));
+      next_series = resume->scalar("loop.next_series");
+      next_snapshot = resume->scalar("loop.next_snapshot");
+      wall_before = resume->scalar("loop.wall_time");
+      resumed = resume->text("loop.resumed");
+      model.restore_state(*resume, "model.");
+    } catch (const RunError& e) {
+      throw InputError("resume: " + std::string(e.what()));
+    }
+    std::ostringstream os;
+    os << (resumed.empty() ? "" : "; ") << "at t = " << t << " s, step " << step << " (" << now_iso8601() << ")";
+    resumed += os.str();
+  }
   RunWriter writer = resume ? RunWriter(options.output_dir, scene.output.flush_interval_s, *resume)
                             : RunWriter(options.output_dir, scene.root.resolved_yaml(), scene.output.flush_interval_s);
   const StopSignals signals;
   if (!dealii_version().empty()) writer.put_text("dealii_version", dealii_version());
   writer.put_text("scene_kind", scene.kind);
-  Model& model = *scene.model;
-  const double t_end = scene.common.t_end;
-  const auto wall_start = Clock::now();
-
-  // The loop's state: all a checkpoint needs beside the model's and the writer's.
-  double t = resume ? resume->scalar("loop.t") : 0.0;
-  long step = resume ? static_cast<long>(resume->scalar("loop.step")) : 0;
-  double next_series = resume ? resume->scalar("loop.next_series") : 0.0;
-  double next_snapshot = resume ? resume->scalar("loop.next_snapshot") : 0.0;
-  const double wall_before = resume ? resume->scalar("loop.wall_time") : 0.0;  // of the run's earlier parts (s)
-  std::string resumed = resume ? resume->text("loop.resumed") : std::string();
   if (resume) {
-    model.restore_state(*resume, "model.");
-    std::ostringstream os;
-    os << (resumed.empty() ? "" : "; ") << "at t = " << t << " s, step " << step << " (" << now_text() << ")";
-    resumed += os.str();
     writer.put_text("resumed", resumed);
     writer.put_text("scene", scene.root.resolved_yaml());  // a later time.end
   }
+  const auto wall_start = Clock::now();
   const double eps = 1e-12 * t_end;
   const auto maybe_output = [&](bool last) {
     if (t >= next_series - eps || last) {
@@ -276,7 +278,7 @@ void run_scene(Scene& scene, const RunOptions& options) {
     cp.put_text("scene.resolved", scene.root.resolved_yaml());
     writer.save_state(cp);
     model.save_state(cp, "model.");
-    write_checkpoint(checkpoint_path(options.output_dir), previous_checkpoint_path(options.output_dir), cp);
+    write_checkpoint(checkpoint_file(options.output_dir), previous_checkpoint_file(options.output_dir), cp);
   };
   const auto save_checkpoint = [&] {
     try {
@@ -387,8 +389,7 @@ void resume_run(const std::string& dir, const std::vector<std::string>& override
     if (o.rfind("time.end=", 0) != 0)
       throw InputError("resume: --set " + o + ": only time.end may be changed when a run is resumed");
   namespace fs = std::filesystem;
-  const std::string last = checkpoint_path(dir), previous = previous_checkpoint_path(dir);
-  if (!fs::is_regular_file(fs::path(dir) / "run.h5")) throw InputError("resume: '" + dir + "' holds no run (run.h5)");
+  const std::string last = checkpoint_file(dir), previous = previous_checkpoint_file(dir);
   if (!fs::exists(last) && !fs::exists(previous))
     throw InputError("resume: '" + dir + "' holds no checkpoint (checkpoint.h5): the run stopped before its first "
                      "(output.checkpoint_interval of wall time), or had output.checkpoint_interval: 0");
@@ -404,21 +405,29 @@ void resume_run(const std::string& dir, const std::vector<std::string>& override
       throw InputError("resume: " + std::string(e2.what()));
     }
   }
-  const std::string file = cp.text("scene.file");
+  std::string file, resolved;
   std::vector<std::string> given;
-  {
+  double t = 0.0;
+  try {
+    file = cp.text("scene.file");
+    resolved = cp.text("scene.resolved");
     std::stringstream ss(cp.text("scene.overrides"));
     for (std::string line; std::getline(ss, line);) given.push_back(line);
+    t = cp.scalar("loop.t");
+  } catch (const RunError& e) {
+    throw InputError("resume: " + std::string(e.what()));
   }
   if (!fs::is_regular_file(file))
     throw InputError("resume: the run's scene file '" + file + "' is not there any more; resume needs it as it was");
-  Scene started = load_scene(file, given);
-  if (started.root.resolved_yaml() != cp.text("scene.resolved"))
-    throw InputError("resume: the scene file '" + file + "' has changed since the run started; resume needs it as it was");
   std::vector<std::string> all = given;
   all.insert(all.end(), overrides.begin(), overrides.end());
-  Scene scene = overrides.empty() ? std::move(started) : load_scene(file, all);
-  const double t = cp.scalar("loop.t");
+  Scene scene = load_scene(file, given);
+  if (scene.root.resolved_yaml() != resolved)
+    throw InputError("resume: the scene file '" + file + "' has changed since the run started; resume needs it as it was");
+  if (!overrides.empty()) {
+    scene.model.reset();  // the model built to check the file goes before the run's is built
+    scene = load_scene(file, all);
+  }
   if (!(scene.common.t_end > t * (1.0 + 1e-12))) {
     std::ostringstream os;
     os << "resume: the run in '" << dir << "' is at t = " << t << " s and its time.end is " << scene.common.t_end

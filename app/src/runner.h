@@ -24,9 +24,6 @@ struct RunOptions {
   const StateArchive* resume = nullptr;
 };
 
-/// DIR/checkpoint.h5 (the last checkpoint) and the one before it.
-std::string checkpoint_path(const std::string& dir);
-std::string previous_checkpoint_path(const std::string& dir);
 
 /// The run stopped on SIGINT or SIGTERM after finishing its step and writing
 /// everything (status "interrupted ..."); main exits with 128 + signal.

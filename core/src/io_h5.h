@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include <string>
+#include <vector>
 
 #include "seiche/core/errors.h"
 
@@ -115,6 +116,38 @@ void write_matrix(hid_t group, const std::string& name, const T* data, hsize_t r
   H5Handle set(H5Dcreate2(group, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
                "H5Dcreate2 " + name);
   if (rows * cols > 0) check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dwrite " + name);
+}
+
+// The file access of every file seiche writes: the file format of HDF5 1.8
+// and later, so that /meta keeps its attributes in dense storage (a resolved
+// scene larger than the 64 KiB that compact attribute storage allows, a long
+// polygon wall, still fits), and no HDF5 file lock, so that h5py, `seiche
+// plot` and ParaView can read a running run up to its last flush. Two runs
+// never share a file: the output folder's own lock (.seiche.lock) refuses
+// the second.
+inline H5Handle file_access() {
+  H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
+  check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
+  return fapl;
+}
+
+// The names of the links in `group`, in name order; `what` names the group
+// in a message.
+inline std::vector<std::string> link_names(hid_t group, const std::string& what) {
+  H5G_info_t info;
+  check(H5Gget_info(group, &info), "H5Gget_info " + what);
+  std::vector<std::string> names;
+  for (hsize_t k = 0; k < info.nlinks; ++k) {
+    const ssize_t n = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+    if (n < 0) fail("H5Lget_name_by_idx " + what);
+    std::string name(static_cast<std::size_t>(n) + 1, '\0');
+    if (H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT) < 0)
+      fail("H5Lget_name_by_idx " + what);
+    name.resize(static_cast<std::size_t>(n));
+    names.push_back(name);
+  }
+  return names;
 }
 
 }  // namespace seiche::h5

@@ -14,6 +14,7 @@
 
 #include "seiche/core/errors.h"
 #include "seiche/core/output.h"
+#include "seiche/core/state.h"
 
 namespace seiche {
 
@@ -92,6 +93,11 @@ OutputFolder::OutputFolder(const std::string& dir, Mode mode) {
       const bool sidecar = p.extension() == ".xdmf" || (p.extension() == ".tmp" && p.stem().extension() == ".xdmf");
       if (sidecar && entry.is_regular_file(ec)) fs::remove(entry.path(), ec);
     }
+  }
+  if (mode != Mode::resume) {
+    // A new run never goes on from an earlier run's checkpoints.
+    for (const std::string& p : {checkpoint_file(dir), previous_checkpoint_file(dir), checkpoint_file(dir) + ".tmp"})
+      fs::remove(p, ec);
   }
   const std::string pid = std::to_string(getpid());
   if (ftruncate(fd_, 0) != 0 || pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {

@@ -32,13 +32,6 @@ using h5::write_string_attribute;
 
 namespace {
 
-std::string now_iso8601() {
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
 struct Series {
   std::string name;
   std::string units;
@@ -77,21 +70,8 @@ struct RunWriter::Impl {
 
   static constexpr hsize_t kChunk = 4096;  // values per chunk of a time series
 
-  // The file format of HDF5 1.8 and later, so that /meta keeps its
-  // attributes in dense storage: a resolved scene larger than the 64 KiB
-  // that compact attribute storage allows (a long polygon wall) still fits.
-  // No HDF5 file lock, so that h5py, `seiche plot` and ParaView can read a
-  // running run up to its last flush. Two runs never share the file: the
-  // output folder's own lock (.seiche.lock) refuses the second.
-  static H5Handle file_access() {
-    H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
-    check(H5Pset_file_locking(fapl, false, true), "H5Pset_file_locking");
-    return fapl;
-  }
-
-  // A resumed run's series: its first `rows` values read back, the rest of
-  // the dataset (rows flushed after the checkpoint) cut off.
+  // A resumed run's series: its first `rows` values read back (nothing is
+  // changed yet: cut_series() cuts off what was flushed after the checkpoint).
   void reopen_series(Series& s, hsize_t rows) {
     s.dataset = H5Handle(H5Dopen2(timeseries, s.name.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2 /timeseries/" + s.name);
     H5Handle space(H5Dget_space(s.dataset), H5Sclose);
@@ -108,9 +88,11 @@ struct RunWriter::Impl {
       check(H5Dread(s.dataset, H5T_NATIVE_DOUBLE, memspace, space, H5P_DEFAULT, s.values.data()),
             "H5Dread /timeseries/" + s.name);
     }
-    hsize_t size[1] = {rows};
-    check(H5Dset_extent(s.dataset, size), "H5Dset_extent /timeseries/" + s.name);
     s.written = rows;
+  }
+  void cut_series(Series& s) {
+    hsize_t size[1] = {s.written};
+    check(H5Dset_extent(s.dataset, size), "H5Dset_extent /timeseries/" + s.name);
   }
 
   // Components a field is stored with: 2D vectors get a zero z, so that
@@ -243,7 +225,7 @@ RunWriter::RunWriter(const std::string& dir, const std::string& resolved_scene, 
   impl_->flush_interval_s = flush_interval_s;
   impl_->ensure_space(static_cast<double>(resolved_scene.size()) + 64.0 * 1024.0, "creating run.h5");
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const H5Handle fapl = Impl::file_access();
+  const H5Handle fapl = h5::file_access();
   impl_->file = H5Handle(H5Fcreate(file_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose,
                          "H5Fcreate " + file_path());
   H5Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
@@ -309,52 +291,58 @@ RunWriter::RunWriter(const std::string& dir, double flush_interval_s, const Stat
   I.dir = dir;
   I.flush_interval_s = flush_interval_s;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const H5Handle fapl = Impl::file_access();
+  // First everything is read and checked against the checkpoint; only then
+  // is run.h5 changed, so a checkpoint that does not fit leaves it as it was.
+  const hsize_t rows = static_cast<hsize_t>(checkpoint.scalar("writer.rows"));
+  std::vector<std::pair<std::string, std::string>> names;  // series, units
+  {
+    std::stringstream ss(checkpoint.text("writer.series"));
+    for (std::string line; std::getline(ss, line);) {
+      const auto tab = line.find('\t');
+      names.emplace_back(line.substr(0, tab), tab == std::string::npos ? "" : line.substr(tab + 1));
+    }
+  }
+  {
+    std::stringstream ss(checkpoint.text("writer.snapshots"));
+    for (std::string line; std::getline(ss, line);) {
+      std::stringstream ls(line);
+      std::string f[7];
+      for (auto& x : f) std::getline(ls, x, '\t');
+      try {
+        I.snapshots[f[0]].push_back({f[1], std::stod(f[2]), static_cast<std::size_t>(std::stoull(f[3])),
+                                     static_cast<std::size_t>(std::stoull(f[4])), parse_fields(f[5]),
+                                     parse_fields(f[6])});
+      } catch (const std::logic_error&) {
+        throw RunError("the checkpoint's snapshot record '" + line + "' does not read");
+      }
+    }
+  }
+  const H5Handle fapl = h5::file_access();
   I.file = H5Handle(H5Fopen(file_path().c_str(), H5F_ACC_RDWR, fapl), H5Fclose, "H5Fopen " + file_path());
   I.meta = H5Handle(H5Gopen2(I.file, "/meta", H5P_DEFAULT), H5Gclose, "H5Gopen2 /meta");
   I.timeseries = H5Handle(H5Gopen2(I.file, "/timeseries", H5P_DEFAULT), H5Gclose, "H5Gopen2 /timeseries");
   I.fields = H5Handle(H5Gopen2(I.file, "/fields", H5P_DEFAULT), H5Gclose, "H5Gopen2 /fields");
-  const hsize_t rows = static_cast<hsize_t>(checkpoint.scalar("writer.rows"));
   I.time.name = "time";
   I.time.units = "s";
   I.reopen_series(I.time, rows);
-  std::stringstream series(checkpoint.text("writer.series"));
-  for (std::string line; std::getline(series, line);) {
+  for (const auto& [name, units] : names) {
     Series s;
-    const auto tab = line.find('\t');
-    s.name = line.substr(0, tab);
-    s.units = tab == std::string::npos ? "" : line.substr(tab + 1);
+    s.name = name;
+    s.units = units;
     I.reopen_series(s, rows);
     I.index[s.name] = I.series.size();
     I.series.push_back(std::move(s));
   }
   I.first_row_done = rows > 0;
-  std::stringstream snaps(checkpoint.text("writer.snapshots"));
-  for (std::string line; std::getline(snaps, line);) {
-    std::stringstream ls(line);
-    std::string name, group, time, points, quads, pf, cf;
-    std::getline(ls, name, '\t');
-    std::getline(ls, group, '\t');
-    std::getline(ls, time, '\t');
-    std::getline(ls, points, '\t');
-    std::getline(ls, quads, '\t');
-    std::getline(ls, pf, '\t');
-    std::getline(ls, cf, '\t');
-    I.snapshots[name].push_back({group, std::stod(time), static_cast<std::size_t>(std::stoull(points)),
-                                 static_cast<std::size_t>(std::stoull(quads)), parse_fields(pf), parse_fields(cf)});
-  }
-  // Snapshots written after the checkpoint are dropped: /fields/<name>/<k>
-  // for k at or past the checkpoint's count of <name>.
-  H5G_info_t info;
-  check(H5Gget_info(I.fields, &info), "H5Gget_info /fields");
-  std::vector<std::string> kinds;
-  for (hsize_t k = 0; k < info.nlinks; ++k) {
-    char buf[256] = {0};
-    if (H5Lget_name_by_idx(I.fields, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT) < 0)
-      h5::fail("H5Lget_name_by_idx /fields");
-    kinds.emplace_back(buf);
-  }
-  for (const std::string& kind : kinds) {
+  for (const auto& [kind, records] : I.snapshots)
+    for (const auto& r : records)
+      if (H5Lexists(I.file, r.group.c_str(), H5P_DEFAULT) <= 0)
+        throw RunError("run.h5 has no snapshot " + r.group + ", which the checkpoint counts");
+  // Now the rows and snapshots written after the checkpoint are dropped:
+  // /fields/<kind>/<k> for k at or past the checkpoint's count of <kind>.
+  I.cut_series(I.time);
+  for (auto& s : I.series) I.cut_series(s);
+  for (const std::string& kind : h5::link_names(I.fields, "/fields")) {
     const auto it = I.snapshots.find(kind);
     const std::size_t keep = it == I.snapshots.end() ? 0 : it->second.size();
     H5Handle g(H5Gopen2(I.fields, kind.c_str(), H5P_DEFAULT), H5Gclose, "H5Gopen2 /fields/" + kind);
@@ -435,7 +423,10 @@ void RunWriter::flush() {
 
 void RunWriter::put(const std::string& key, double value, const std::string& units) {
   auto& I = *impl_;
+  // A result is a dataset, or a text attribute saying why it is missing;
+  // either replaces the other (a resumed run measures again).
   if (H5Lexists(I.meta, key.c_str(), H5P_DEFAULT) > 0) check(H5Ldelete(I.meta, key.c_str(), H5P_DEFAULT), "H5Ldelete");
+  if (H5Aexists(I.meta, key.c_str()) > 0) check(H5Adelete(I.meta, key.c_str()), "H5Adelete " + key);
   H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   H5Handle set(H5Dcreate2(I.meta, key.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                H5Dclose);
@@ -445,6 +436,8 @@ void RunWriter::put(const std::string& key, double value, const std::string& uni
 }
 
 void RunWriter::put_text(const std::string& key, const std::string& value) {
+  if (H5Lexists(impl_->meta, key.c_str(), H5P_DEFAULT) > 0)
+    check(H5Ldelete(impl_->meta, key.c_str(), H5P_DEFAULT), "H5Ldelete " + key);
   write_string_attribute(impl_->meta, key, value);
   check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "H5Fflush");
 }
@@ -543,5 +536,12 @@ std::string hdf5_version() {
 }
 
 std::string git_revision() { return SEICHE_GIT_REVISION; }
+
+std::string now_iso8601() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
 
 }  // namespace seiche

@@ -476,8 +476,9 @@ TEST(Runs, AKilledRunResumedRepeatsTheUninterruptedRun) {
 
 // A completed run goes on to a later end with `resume --set time.end=`; and
 // what resume refuses (exit 2, run.h5 untouched): a complete run with no
-// new end, a setting other than time.end, a folder without a checkpoint, and
-// a scene file changed since the run started.
+// new end, a setting other than time.end, a scene file changed since the run
+// started, and a folder whose run left no checkpoint (a new run there
+// removes the old run's).
 TEST(Runs, ResumeExtendsACompletedRunAndRefusesWhatItCannotContinue) {
   const auto dir = scratch("resume_extend");
   const std::string scene = write_scene(dir, "dry.yaml", slurp(SEICHE_SOURCE_DIR "/configs/dry_vibration.yaml"));
@@ -512,12 +513,17 @@ TEST(Runs, ResumeExtendsACompletedRunAndRefusesWhatItCannotContinue) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("has changed since the run started"), std::string::npos) << r.err;
   EXPECT_NEAR(read_series(h5, "time").back(), 0.05, 1e-12);
-  const auto none = dir / "none";
-  r = run_seiche("run '" + scene + "' --output '" + none.string() +
-                     "' --set time.end=0.01 --set output.checkpoint_interval=0 --quiet",
+  // A new run into the folder takes the old run's checkpoints away with it.
+  ASSERT_TRUE(std::filesystem::exists(out / "checkpoint.h5"));
+  text.replace(text.find("youngs_modulus: 1.1e7"), 21, "youngs_modulus: 1.0e7");
+  std::ofstream(scene) << text;
+  r = run_seiche("run '" + scene + "' --output '" + out.string() +
+                     "' --overwrite --set time.end=0.01 --set output.checkpoint_interval=0 --quiet",
                  dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  r = run_seiche("resume '" + none.string() + "' --set time.end=0.02", dir);
+  EXPECT_FALSE(std::filesystem::exists(out / "checkpoint.h5"));
+  EXPECT_FALSE(std::filesystem::exists(out / "checkpoint.previous.h5"));
+  r = run_seiche("resume '" + out.string() + "' --set time.end=0.02", dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("holds no checkpoint"), std::string::npos) << r.err;
 }

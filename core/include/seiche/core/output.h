@@ -97,5 +97,7 @@ class RunWriter final : public TimeSeriesSink, public MetaSink {
 std::string hdf5_version();
 /// git revision the binary was built from.
 std::string git_revision();
+/// The time now, UTC, ISO 8601 ("2026-12-24T03:19:36Z").
+std::string now_iso8601();
 
 }  // namespace seiche

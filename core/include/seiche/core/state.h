@@ -74,6 +74,10 @@ class StateArchive {
   std::map<std::string, std::string> texts_;
 };
 
+/// A run folder's last checkpoint (DIR/checkpoint.h5) and the one before it.
+std::string checkpoint_file(const std::string& dir);
+std::string previous_checkpoint_file(const std::string& dir);
+
 /// Writes `state` to `path` whole: to `path.tmp`, synced, then renamed over
 /// `path` after the previous checkpoint is renamed to `previous` (so the last
 /// two are kept and a kill at any moment leaves one that reads).
