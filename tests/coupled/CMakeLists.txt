@@ -3,7 +3,7 @@
 # loader, one run per test.
 seiche_add_gtest(coupled_validation_tests SOURCES test_plate_in_water.cc
                  LIBS seiche_app LABELS validation TIMEOUT 900)
-# The contract of coupling::Structure on each implementation (plate, rigid
-# wall, the coupler tests' spring fake).
-seiche_add_gtest(structure_conformance_tests SOURCES test_structure_conformance.cc
+# The contracts of coupling::Structure and coupling::ParticleSystem on each
+# implementation (plate, rigid wall, SPH water, the coupler tests' fakes).
+seiche_add_gtest(conformance_tests SOURCES test_structure_conformance.cc test_particles_conformance.cc
                  LIBS seiche_app LABELS unit TIMEOUT 120)

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,7 @@ struct Subject {
   double dt;
   bool responds;  // moves under its loads (compliance not zero)
 };
+void PrintTo(const Subject& s, std::ostream* os) { *os << s.name; }  // ctest's test names
 
 std::vector<Subject> subjects() {
   return {
