@@ -152,6 +152,38 @@ INSTANTIATE_TEST_SUITE_P(
              "a scene"},
         Case{"modulus_too_large", replace(kBase, "youngs_modulus: 1.0e7", "youngs_modulus: 1.0e308"), "",
              "scene.yaml:6: solid.material.youngs_modulus: value 1.0e308: out of range; allowed: numbers in [1, 1e+13]"},
+        // Issue 13's other triggers of items 8, 9, 10, 12 and 14.
+        Case{"material_as_list",
+             replace(kBase, "  material: {youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2000}\n",
+                     "  material: [rubber, 5.0e6]\n"),
+             "", "scene.yaml:6: solid.material: expected a section of key: value pairs, got a list; keys here: "
+                 "density, model, poisson_ratio, youngs_modulus"},
+        Case{"damping_as_list",
+             replace(kBase, "  plates:\n", "  damping: [0.5]\n  plates:\n"), "",
+             "scene.yaml:7: solid.damping: expected a section of key: value pairs, got a list; keys here: alpha, "
+             "beta, ratio"},
+        Case{"output_as_list", replace(kBase, "output: {snapshot_interval: 0}", "output: [1, 2]"), "",
+             "scene.yaml:4: output: expected a section of key: value pairs, got a list; keys here: "
+             "checkpoint_interval, flush_interval, flush_interval_s, snapshot_interval, timeseries_interval"},
+        Case{"empty_fluid_section", kBase + "fluid:\n", "",
+             "scene.yaml:14: fluid: empty value; give a value or a section, or remove the key"},
+        Case{"set_fluid_dx_empty", kBase + "fluid: {dx: 0.006, water: {depth: 0.10}}\n", "--set fluid.dx=",
+             "--set fluid.dx=: empty value; give a value (a default is restored by leaving the --set out)"},
+        Case{"fluid_dx_too_fine_for_memory", kBase + "fluid: {dx: 1.0e-5, water: {depth: 0.10}}\n",
+             "--max-memory 16",
+             "scene.yaml:14: fluid.dx: value 1.0e-5: about 3e+08 particles need an estimated 300 GB, above the "
+             "limit of 16 GB (--max-memory; raise it with --max-memory GB)"},
+        Case{"fluid_dx_beyond_any_index", kBase + "fluid: {dx: 1.0e-20, water: {depth: 0.10}}\n", "",
+             "scene.yaml:14: fluid.dx: value 1.0e-20: about 3e+38 particles; at most 2e9 can be indexed"},
+        Case{"fluid_dx_infinitely_fine", kBase + "fluid: {dx: 1.0e-300, water: {depth: 0.10}}\n", "",
+             "scene.yaml:14: fluid.dx: value 1.0e-300: about inf particles; at most 2e9 can be indexed"},
+        Case{"thickness_vanishing", replace(kBase, "thickness: 0.003", "thickness: 1.0e-300"), "",
+             "scene.yaml:9: solid.plates[0].thickness: value 1.0e-300: out of range; allowed: numbers in [1e-06, "
+             "1000]"},
+        Case{"gravity_huge",
+             replace(kBase, "tank: {length: 0.30, height: 0.25}\n",
+                     "tank: {length: 0.30, height: 0.25}\ngravity: [0, -1.0e300]\n"),
+             "", "scene.yaml:4: gravity: value [0, -1.0e300]: element 1 out of range; allowed: numbers in [-981, 981]"},
         Case{"not_yaml", replace(kBase, "tank: {length: 0.30, height: 0.25}", "tank: {length: 0.30, height: 0.25"),
              "", "scene.yaml:4: not valid YAML: end of map flow not found"}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.label); });
