@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -526,6 +527,77 @@ TEST(Runs, ResumeExtendsACompletedRunAndRefusesWhatItCannotContinue) {
   r = run_seiche("resume '" + out.string() + "' --set time.end=0.02", dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("holds no checkpoint"), std::string::npos) << r.err;
+}
+
+namespace {
+
+// The names in the first column of docs/output.md's "Time-series names"
+// table, as patterns: `<s>` (a structure's suffix) may be empty or
+// `_<name>`, any other `<...>` is a name.
+std::vector<std::pair<std::string, std::regex>> listed_series() {
+  std::stringstream doc(slurp(SEICHE_SOURCE_DIR "/docs/output.md"));
+  std::vector<std::pair<std::string, std::regex>> out;
+  bool in_section = false;
+  for (std::string line; std::getline(doc, line);) {
+    if (line.rfind("## ", 0) == 0) in_section = line == "## Time-series names";
+    if (!in_section || line.rfind("| `", 0) != 0) continue;
+    const std::string first = line.substr(1, line.find('|', 1) - 1);
+    for (std::size_t a = first.find('`'); a != std::string::npos; a = first.find('`', a + 1)) {
+      const std::size_t b = first.find('`', a + 1);
+      const std::string name = first.substr(a + 1, b - a - 1);
+      std::string re;
+      for (std::size_t i = 0; i < name.size(); ++i) {
+        if (name[i] == '<') {
+          const std::size_t e = name.find('>', i);
+          re += name.substr(i, e - i + 1) == "<s>" ? "(_[A-Za-z0-9_]+)?" : "[A-Za-z0-9_]+";
+          i = e;
+        } else {
+          re += name[i];
+        }
+      }
+      out.emplace_back(name, std::regex(re));
+      a = b;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// docs/output.md holds every time-series name a run writes, and no other
+// (issue 15, item 5): a dry plate, a sloshing tank with gauges and a probe,
+// and one coupled run with everything that adds a series (a table, two
+// plates, a monitor with stress, a rigid wall, a probe, the energy terms,
+// load passes).
+TEST(Runs, EveryWrittenSeriesIsListedInOutputMd) {
+  const auto patterns = listed_series();
+  ASSERT_GT(patterns.size(), 40u) << "docs/output.md's table did not read";
+  const auto dir = scratch("series_names");
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"dry_vibration.yaml", "--set time.end=0.002"},
+      {"sloshing_free.yaml", "--set fluid.dx=0.006 --set time.end=0.005"},
+      {"wet_forced_response.yaml",
+       "--set fluid.dx=0.006 --set time.end=0.002 --set fluid.energy_terms=true --set coupling.load_iterations=1 "
+       "--set \"solid.plates=[{name: plate, thickness: 0.003, height: 0.08, base_center: [0.15, 0.0], elements: [2, "
+       "20], clamped: [bottom], monitors: [{name: mid, at: [0.15, 0.04], stress: true}]}, {name: gate, thickness: "
+       "0.003, height: 0.05, base_center: [0.07, 0.0], elements: [2, 10], clamped: [bottom]}]\" --set "
+       "\"coupling.rigid_walls=[{name: block, shape: rectangle, corner: [0.22, 0.0], size: [0.01, 0.03]}]\" --set "
+       "\"fluid.probes=[{name: floor, at: [0.1, 0.01]}]\""},
+  };
+  std::vector<bool> seen(patterns.size(), false);
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const auto out = dir / ("run" + std::to_string(k));
+    const auto r = run_config(runs[k].first, out, runs[k].second, dir);
+    ASSERT_EQ(r.code, 0) << runs[k].first << ": " << r.err;
+    for (const std::string& name : list_group((out / "run.h5").string(), "/timeseries")) {
+      bool listed = false;
+      for (std::size_t p = 0; p < patterns.size(); ++p)
+        if (std::regex_match(name, patterns[p].second)) listed = seen[p] = true;
+      EXPECT_TRUE(listed) << runs[k].first << " writes '" << name << "', which docs/output.md does not list";
+    }
+  }
+  for (std::size_t p = 0; p < patterns.size(); ++p)
+    EXPECT_TRUE(seen[p]) << "docs/output.md lists '" << patterns[p].first << "', which none of these runs writes";
 }
 
 // The scene a run stores in /meta (every default written out) is itself a
