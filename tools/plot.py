@@ -100,7 +100,7 @@ def probe_panels(runs):
 
 def with_plate_suffixes(runs, panels):
     """Second and later plates write tip series with the suffix _<plate name>
-    (docs/architecture.md): draw them on the same panel as the first plate."""
+    (docs/output.md, "Time-series names"): draw them on the same panel as the first plate."""
     out = []
     for names, what in panels:
         extra = sorted({n for r in runs for n in r.series for base in names

@@ -37,8 +37,9 @@ const Command kCommands[] = {
      "  seiche resume DIR [--set time.end=T] [--quiet]\n"
      "      go on with the run in DIR from its last checkpoint (DIR/checkpoint.h5,\n"
      "      written every output.checkpoint_interval of wall time and at the run's end):\n"
-     "      a run that was killed or interrupted goes on exactly as it would have (a\n"
-     "      failed one from its last checkpoint before the failure); a completed one\n"
+     "      a run that was killed or interrupted goes on as it would have (to the bit\n"
+     "      on the same thread count; a failed one from its last checkpoint before the\n"
+     "      failure); a completed one\n"
      "      is extended to a later time.end, the only value that may change. The\n"
      "      scene file must be as it was\n"},
     {"check",

@@ -226,6 +226,9 @@ void run_scene(Scene& scene, const RunOptions& options) {
       next_snapshot = resume->scalar("loop.next_snapshot");
       wall_before = resume->scalar("loop.wall_time");
       resumed = resume->text("loop.resumed");
+      resume->scalar("writer.rows");  // the writer's keys, read when it reopens run.h5
+      resume->text("writer.series");
+      resume->text("writer.snapshots");
       model.restore_state(*resume, "model.");
     } catch (const RunError& e) {
       throw InputError("resume: " + std::string(e.what()));

@@ -78,7 +78,7 @@ struct RunWriter::Impl {
     hsize_t n = 0;
     if (H5Sget_simple_extent_dims(space, &n, nullptr) != 1) h5::fail("H5Sget_simple_extent_dims /timeseries/" + s.name);
     if (n < rows)
-      throw RunError("run.h5 holds " + std::to_string(n) + " rows of '" + s.name + "', the checkpoint counts " +
+      throw InputError("resume: run.h5 holds " + std::to_string(n) + " rows of '" + s.name + "', the checkpoint counts " +
                      std::to_string(rows));
     s.values.resize(rows);
     if (rows > 0) {
@@ -313,7 +313,7 @@ RunWriter::RunWriter(const std::string& dir, double flush_interval_s, const Stat
                                      static_cast<std::size_t>(std::stoull(f[4])), parse_fields(f[5]),
                                      parse_fields(f[6])});
       } catch (const std::logic_error&) {
-        throw RunError("the checkpoint's snapshot record '" + line + "' does not read");
+        throw InputError("resume: the checkpoint's snapshot record '" + line + "' does not read");
       }
     }
   }
@@ -337,7 +337,7 @@ RunWriter::RunWriter(const std::string& dir, double flush_interval_s, const Stat
   for (const auto& [kind, records] : I.snapshots)
     for (const auto& r : records)
       if (H5Lexists(I.file, r.group.c_str(), H5P_DEFAULT) <= 0)
-        throw RunError("run.h5 has no snapshot " + r.group + ", which the checkpoint counts");
+        throw InputError("resume: run.h5 has no snapshot " + r.group + ", which the checkpoint counts");
   // Now the rows and snapshots written after the checkpoint are dropped:
   // /fields/<kind>/<k> for k at or past the checkpoint's count of <kind>.
   I.cut_series(I.time);

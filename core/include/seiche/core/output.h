@@ -52,7 +52,8 @@ class RunWriter final : public TimeSeriesSink, public MetaSink {
   RunWriter(const std::string& dir, const std::string& resolved_scene, double flush_interval_s = 5.0);
   /// Reopens DIR/run.h5 of a run resumed from `checkpoint` (save_state):
   /// rows and snapshots written after it are dropped, those before it are
-  /// read back, and /meta status is `running` again.
+  /// read back, and /meta status is `running` again. A checkpoint that
+  /// counts more than run.h5 holds is an InputError, before anything changes.
   RunWriter(const std::string& dir, double flush_interval_s, const StateArchive& checkpoint);
   ~RunWriter() override;
   RunWriter(const RunWriter&) = delete;
