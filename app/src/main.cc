@@ -39,9 +39,8 @@ const Command kCommands[] = {
      "      written every output.checkpoint_interval of wall time and at the run's end):\n"
      "      a run that was killed or interrupted goes on as it would have (to the bit\n"
      "      on the same thread count; a failed one from its last checkpoint before the\n"
-     "      failure); a completed one\n"
-     "      is extended to a later time.end, the only value that may change. The\n"
-     "      scene file must be as it was\n"},
+     "      failure); a completed one is extended to a later time.end, the only value\n"
+     "      that may change. The scene file must be as it was\n"},
     {"check",
      "  seiche check SCENE.yaml [--set key.path=value ...]\n"
      "      validate the scene and print it as resolved, with derived numbers\n"},
