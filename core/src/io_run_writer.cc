@@ -40,6 +40,13 @@ struct Series {
   hsize_t written = 0;
 };
 
+// The name of snapshot k's group under /fields/<kind>: "000003".
+std::string snapshot_index(std::size_t k) {
+  char idx[16];
+  std::snprintf(idx, sizeof idx, "%06zu", k);
+  return idx;
+}
+
 struct SnapshotRecord {
   std::string group;
   double time;
@@ -347,10 +354,9 @@ RunWriter::RunWriter(const std::string& dir, double flush_interval_s, const Stat
     const std::size_t keep = it == I.snapshots.end() ? 0 : it->second.size();
     H5Handle g(H5Gopen2(I.fields, kind.c_str(), H5P_DEFAULT), H5Gclose, "H5Gopen2 /fields/" + kind);
     for (std::size_t k = keep;; ++k) {
-      char idx[16];
-      std::snprintf(idx, sizeof idx, "%06zu", k);
-      if (H5Lexists(g, idx, H5P_DEFAULT) <= 0) break;
-      check(H5Ldelete(g, idx, H5P_DEFAULT), "H5Ldelete /fields/" + kind + "/" + idx);
+      const std::string idx = snapshot_index(k);
+      if (H5Lexists(g, idx.c_str(), H5P_DEFAULT) <= 0) break;
+      check(H5Ldelete(g, idx.c_str(), H5P_DEFAULT), "H5Ldelete /fields/" + kind + "/" + idx);
     }
   }
   write_string_attribute(I.meta, "status", "running");
@@ -458,9 +464,7 @@ void RunWriter::snapshot(const std::vector<Snapshot>& snapshots, double time) {
     if (records.empty() && H5Lexists(I.fields, s.name.c_str(), H5P_DEFAULT) <= 0) {
       H5Handle g(H5Gcreate2(I.file, base.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     }
-    char idx[16];
-    std::snprintf(idx, sizeof idx, "%06zu", records.size());
-    const std::string path = base + "/" + idx;
+    const std::string path = base + "/" + snapshot_index(records.size());
     H5Handle g(H5Gcreate2(I.file, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     write_double_attribute(g, "time", time);
     std::vector<double> pts;

@@ -20,11 +20,10 @@ std::vector<double> flat(const std::vector<std::array<double, K>>& v) {
   return out;
 }
 
-// A per-particle array that is empty when its option is off: empty, or n entries.
+// A per-particle array that is empty when its option is off.
 template <std::size_t K>
 void unflat(const StateArchive& in, const std::string& key, std::size_t n, std::vector<std::array<double, K>>& v) {
-  const std::size_t size = in.get(key).size();
-  const std::vector<double>& f = in.get(key, size == 0 ? 0 : K * n);
+  const std::vector<double>& f = in.get_none_or(key, K * n);
   v.resize(f.size() / K);
   for (std::size_t i = 0; i < v.size(); ++i)
     for (std::size_t k = 0; k < K; ++k) v[i][k] = f[K * i + k];
@@ -80,8 +79,7 @@ void FluidModel::restore_state(const StateArchive& in, const std::string& p) {
   unflat(in, p + "grad_L", n, grad_L_);
   unflat(in, p + "grad_M", n, grad_M_);
   unflat(in, p + "shift_grad", n, shift_grad_);
-  const std::size_t n_dissipated = in.get(p + "dissipated").size();
-  dissipated_ = in.get(p + "dissipated", n_dissipated == 0 ? 0 : n);
+  dissipated_ = in.get_none_or(p + "dissipated", n);
   const std::vector<double>& loads = in.get(p + "wall_loads", 4 * wall_loads_.size());
   for (std::size_t w = 0; w < wall_loads_.size(); ++w) {
     wall_loads_[w].fa = Vec2(loads[4 * w], loads[4 * w + 1]);
@@ -106,8 +104,6 @@ void FluidModel::restore_state(const StateArchive& in, const std::string& p) {
   all_y_.resize(n);
   for (std::size_t i = 0; i < n; ++i) all_x_[i] = pos_[i].x(), all_y_[i] = pos_[i].y();
   grid_.build(all_x_.data(), all_y_.data(), n);
-  rho_eval_ = rho_;
-  vel_eval_ = vel_;
 }
 
 }  // namespace seiche::fluid

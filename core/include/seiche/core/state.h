@@ -32,7 +32,6 @@ class StateArchive {
   }
   void put_text(const std::string& key, std::string text) { texts_[key] = std::move(text); }
 
-  bool has(const std::string& key) const { return values_.count(key) > 0; }
   /// The values under `key`; a checkpoint without it is refused, naming it.
   const std::vector<double>& get(const std::string& key) const {
     const auto it = values_.find(key);
@@ -47,6 +46,10 @@ class StateArchive {
       throw RunError("the checkpoint's '" + key + "' holds " + std::to_string(v.size()) + " values, the scene's model " +
                      std::to_string(n) + ": the scene is not the one the run was started with");
     return v;
+  }
+  /// A per-entry array that is empty when its option is off: none, or `n`.
+  const std::vector<double>& get_none_or(const std::string& key, std::size_t n) const {
+    return get(key, get(key).empty() ? 0 : n);
   }
   double scalar(const std::string& key) const { return get(key, 1)[0]; }
   std::vector<Vec2> vec2(const std::string& key, std::size_t n) const {
