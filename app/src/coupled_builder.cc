@@ -9,10 +9,12 @@ namespace seiche::app {
 
 namespace {
 
-// The closed outline of a structure, in boundary-edge order (counter-clockwise).
-std::vector<Vec2> outline(const coupling::Structure& s) {
+// The closed outline of a structure, in boundary-edge order (counter-clockwise):
+// where it starts, or undeformed for coupling.bend_in.
+std::vector<Vec2> outline(const coupling::Structure& s, bool undeformed) {
   std::vector<Vec2> polygon;
-  for (const auto& e : s.boundary_edges()) polygon.push_back(s.position(e.a));
+  for (const auto& e : s.boundary_edges())
+    polygon.push_back(undeformed ? s.undeformed_position(e.a) : s.position(e.a));
   return polygon;
 }
 
@@ -26,7 +28,7 @@ std::shared_ptr<Model> build_coupled(const ConfigNode* solid, const ConfigNode* 
   std::vector<std::vector<Vec2>> polygons;
   if (solid) {
     for (auto& part : solid_solver(*solid).structures(*solid, common)) {
-      polygons.push_back(outline(*part.structure));
+      polygons.push_back(outline(*part.structure, params.bend_in));
       parts.push_back(std::move(part));
     }
   }
@@ -44,6 +46,8 @@ std::shared_ptr<Model> build_coupled(const ConfigNode* solid, const ConfigNode* 
     polygons.push_back(wall.vertices);
   }
   const auto water = fluid::build_fluid(*fluid, common, polygons);
+  if (params.bend_in && !(water->settle_time() > 0.0))
+    coupling->fail("bend_in", "the structures bend in while the water settles: give fluid.settle_time > 0");
   return std::make_shared<coupling::CoupledModel>(coupling::FluidPart{water, water}, std::move(parts), params,
                                                   common.body_force);
 }

@@ -60,22 +60,60 @@ CoupledModel::CoupledModel(FluidPart fluid, std::vector<StructurePart> structure
   pressure_prev_.assign(structures_.size(), {});
   report_.force.assign(structures_.size(), Vec2::Zero());
   report_.pressure_force.assign(structures_.size(), Vec2::Zero());
-  set_barriers();
+  const double settle = fluid_.particles->settle_time();
+  SEICHE_CHECK(!params_.bend_in || settle > 0.0, "coupling.bend_in needs a particle system that settles");
+  if (settle > 0.0) {
+    // While the water settles the structures are held (coupling.bend_in:
+    // bent in over the first half of it), in its walls and in its contact.
+    for (const Structure* s : structure_ptrs_) held_.emplace_back(*s, params_.bend_in ? 0.5 * settle : 0.0);
+    for (const HeldStructure& h : held_) held_ptrs_.push_back(&h);
+    fluid_.particles->set_settling_step([this](double t, double dt) { settling_step(t, dt); });
+  }
+  set_barriers(held_.empty() ? structure_ptrs_ : held_ptrs_);
 }
 
 void CoupledModel::start() {
   for (auto& p : structures_)
     if (p.model) p.model->start();
   if (fluid_.model) fluid_.model->start();  // after set_barriers (constructor): the water sees the structures
+  if (held_.empty()) return;
+  set_barriers(structure_ptrs_);  // the settling's last: where they start, at rest
+  held_ptrs_.clear();
+  held_.clear();
 }
 
-void CoupledModel::set_barriers() {
+// One step of the water's settling (fluid.settle_time), between its drift and
+// its force pass: the held structures move to the step's end, the particles
+// that crossed them are put back (the invader block against a structure that
+// does not answer: dx = g n), and the force pass sees them there.
+void CoupledModel::settling_step(double t, double dt) {
+  for (HeldStructure& h : held_) h.move_to(t + dt);
+  std::vector<Contact> found;
+  detector_.detect(held_ptrs_, *fluid_.particles, found);
+  ParticleSystem& fluid = *fluid_.particles;
+  for (std::size_t k = 0; k < held_.size() && !found.empty(); ++k) {
+    std::vector<Contact> mine;
+    for (const Contact& c : found)
+      if (c.structure == static_cast<int>(k)) mine.push_back(c);
+    if (mine.empty()) continue;
+    const BlockSolution sol = solve_invader_block(mine, fluid.masses(), dt, held_[k], {});
+    for (std::size_t q = 0; q < mine.size(); ++q) {
+      if (sol.lambda[q] == 0.0) continue;
+      fluid.correct(mine[q].particle, sol.particle_dx[q], sol.particle_dx[q] / dt);
+      fluid.add_force(mine[q].particle, sol.lambda[q] * mine[q].normal);
+    }
+  }
+  set_barriers(held_ptrs_);
+  for (HeldStructure& h : held_) h.accept_step();
+}
+
+void CoupledModel::set_barriers(const std::vector<const Structure*>& structures) {
   // The water's wall images move with the edge, at the structure's velocity
   // of the trial state.
   std::vector<Barrier> barriers;
   barrier_owner_.clear();
-  for (std::size_t k = 0; k < structure_ptrs_.size(); ++k) {
-    const Structure* s = structure_ptrs_[k];
+  for (std::size_t k = 0; k < structures.size(); ++k) {
+    const Structure* s = structures[k];
     for (const auto& e : s->boundary_edges()) {
       Barrier b;
       b.a = s->position(e.a);
@@ -324,7 +362,7 @@ void CoupledModel::correct_invaders(double dt) {
 }
 
 void CoupledModel::final_kick(double t, double dt) {
-  set_barriers();
+  set_barriers(structure_ptrs_);
   StepTiming::time(timing_.fluid, [&] { fluid_.particles->end_step(t, dt); });
 }
 
@@ -352,7 +390,7 @@ void CoupledModel::transfer_wall_load(double t, double dt) {
     // Load passes (coupling.load_iterations): the water's last force pass
     // redone against the structures' new trial state gives a new load at
     // t + dt, and the structures are solved again with it.
-    set_barriers();
+    set_barriers(structure_ptrs_);
     const bool redone = StepTiming::time(timing_.fluid, [&] { return fluid_.particles->redo_final_pass(t, dt); });
     if (!redone) break;
     collect_pressure_loads();
@@ -366,7 +404,7 @@ void CoupledModel::accept() {
     for (const NodalLoad& l : pressure_loads_[k]) total += l.force;
     report_.pressure_force[k] = total;
   }
-  set_barriers();
+  set_barriers(structure_ptrs_);
   StepTiming::time(timing_.structure, [&] {
     for (auto& p : structures_) p.structure->accept_step();
   });
@@ -405,7 +443,7 @@ void CoupledModel::restore_state(const StateArchive& in, const std::string& p) {
   energy_.work_contact_fluid = e[2];
   energy_.work_contact_structures = e[3];
   energy_.work_pressure_structures = e[4];
-  set_barriers();  // as accept() left them: the water's walls where the structures now are
+  set_barriers(structure_ptrs_);  // as accept() left them: the water's walls where the structures now are
 }
 
 void CoupledModel::record(TimeSeriesSink& out) const {

@@ -77,6 +77,7 @@ CouplingParams CouplingParams::read(const ConfigNode& section, const Tank& tank)
   p.contact_passes = section.integer("contact_passes", 3, 1, 20);
   p.load_iterations = section.integer("load_iterations", 0, 0, 10);
   p.energy_budget = section.boolean("energy_budget", true);
+  p.bend_in = section.boolean("bend_in", false);
   if (auto walls = section.optional_child("rigid_walls")) {
     for (const ConfigNode& w : walls->elements()) {
       p.rigid_walls.push_back(read_wall(w, tank));

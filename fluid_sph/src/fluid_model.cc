@@ -999,7 +999,9 @@ void FluidModel::shift_particles(double dt) {
 // peak of its kinetic energy (kinetic damping, Cundall 1976's dynamic
 // relaxation), so the misfit of the lattice around a structure that starts
 // deformed goes out as motion that is stopped, not as heat or noise. The run
-// then starts at rest from the settled state, at t = 0 and step 0.
+// then starts at rest from the settled state, at t = 0 and step 0. A coupler
+// keeps the particles out of the structures it holds (and may bend them in)
+// between each settling step's drift and force pass.
 void FluidModel::settle() {
   settled_ = true;
   settling_ = true;
@@ -1011,6 +1013,7 @@ void FluidModel::settle() {
     const double dt = fixed_dt_ > 0.0 ? std::min(fixed_dt_, stable_dt()) : dt_safety_ * stable_dt();
     try {
       begin_step(0.0, dt);
+      if (settling_step_) settling_step_(t, dt);
       end_step(0.0, dt);
     } catch (const RunError& e) {
       throw RunError(std::string(e.what()) + ", while settling before t = 0 (settling step " +

@@ -59,6 +59,8 @@ Vec2 PlateSystem::velocity(int node) const {
   return node_value(m, m.trial_valid ? m.v_trial : m.v, nd);
 }
 
+Vec2 PlateSystem::undeformed_position(int node) const { return impl_->node_ref.at(impl_->boundary_nodes.at(node)); }
+
 void PlateSystem::solve_step(double t, double dt, const std::vector<coupling::NodalLoad>& loads) {
   Impl& m = *impl_;
   if (loads.empty()) {

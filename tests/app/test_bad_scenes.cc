@@ -97,6 +97,10 @@ INSTANTIATE_TEST_SUITE_P(
              "pulse_c, record, table"},
         Case{"coupling_without_fluid", kBase + "coupling: {}\n", "",
              "scene.yaml:14: coupling: value {}: a coupling section needs both a solid and a fluid section"},
+        Case{"bend_in_without_settling",
+             kBase + "fluid: {dx: 0.005, threads: 1, water: {depth: 0.05}}\ncoupling: {bend_in: true}\n", "",
+             "scene.yaml:15: coupling.bend_in: value true: the structures bend in while the water settles: give "
+             "fluid.settle_time > 0"},
         Case{"set_out_of_range", kBase, "--set solid.plates[0].degree=3",
              "--set: solid.plates[0].degree: value 3: out of range; allowed: integers in [1, 2]"},
         // Sizes the machine cannot hold are refused before anything is made

@@ -310,6 +310,51 @@ TEST(PlateInWater, SettledWaterStartsAtRestBesideAReleasedPlate) {
   EXPECT_LT(settled, 0.05 * plain);
 }
 
+// coupling.bend_in: the same release, with the lattice cut to the upright
+// plate and the plate bent into its release shape over the first half of
+// 0.2 s of settling. The lattice cut to the bent outline leaves a void
+// beside it, which the water falls into: 0.24 kg/m less water than beside
+// the upright plate, 0.8 % (its rows do not fit the slanted faces). Asserted:
+// the bent-in water has the upright plate's mass within 0.1 %, none of it is
+// inside the bent plate after the settling, and it starts at rest as the
+// settled water above does (docs/fluid.md, "Settling").
+TEST(PlateInWater, BentInPlateStartsInTheUprightPlatesWater) {
+  const std::vector<std::string> low = {"solid.damping.ratio=0", "fluid.viscosity.alpha=0.02",
+                                        "fluid.viscosity.beta=0", "fluid.xsph=0", "fluid.density_diffusion.delta=0.1"};
+  auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), low.begin(), low.end());
+    return extra;
+  };
+  auto water_mass = [](const CoupledRun& r) {
+    double m = 0.0;
+    for (double mi : r.coupled->particles().masses()) m += mi;
+    return m;
+  };
+  const std::string release = "solid.plates[0].initial.release_tip_deflection=";
+  CoupledRun upright, cut, bent;
+  run_scene(upright, "wet_free_vibration.yaml", with({release + "0"}), 0.0);  // the scene's own release is 5 mm
+  run_scene(cut, "wet_free_vibration.yaml", with({release + "0.002"}), 0.0);
+  run_scene(bent, "wet_free_vibration.yaml", with({release + "0.002", "fluid.settle_time=0.2", "coupling.bend_in=true"}),
+            0.001);
+  const double m_upright = water_mass(upright), m_cut = water_mass(cut), m_bent = water_mass(bent);
+  int inside = 0;
+  const double tip = bent.plate->tip_displacement().x();
+  const double kinetic = bent.s["kinetic_energy_fluid"].back();
+  {
+    CoupledRun settled;
+    run_scene(settled, "wet_free_vibration.yaml", with({release + "0.002", "fluid.settle_time=0.2", "coupling.bend_in=true"}),
+              0.0);
+    inside = particles_inside(settled);
+  }
+  std::printf("bent-in release, dx 3 mm, 0.2 s of settling: water %.4f kg/m (upright plate %.4f, cut to the bent plate "
+              "%.4f), %d particles inside the bent plate; at 1 ms the tip at %.4f mm, the water's kinetic energy "
+              "%.2e J/m\n", m_bent, m_upright, m_cut, inside, 1e3 * tip, kinetic);
+  EXPECT_NEAR(m_bent, m_upright, 1e-3 * m_upright);
+  EXPECT_EQ(inside, 0);
+  EXPECT_NEAR(tip, 0.002, 2e-5);
+  EXPECT_LT(kinetic, 1e-4);
+}
+
 // Water on rubber: a plate as dense as the water (density ratio 1, the
 // hardest added-mass case for a partitioned scheme) under the paper's C1
 // pulse from rest must stay stable.

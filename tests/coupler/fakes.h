@@ -170,6 +170,7 @@ class SpringStructure final : public Structure {
   Vec2 position_old(int k) const override { return reference[k] + u_old.segment<2>(2 * k); }
   Vec2 position(int k) const override { return reference[k] + u_new.segment<2>(2 * k); }
   Vec2 velocity(int) const override { return Vec2::Zero(); }
+  Vec2 undeformed_position(int k) const override { return reference[k]; }
   void solve_step(double, double, const std::vector<NodalLoad>& loads) override {
     u_new = K.ldlt().solve(to_vector(loads));
     last_loads = loads;

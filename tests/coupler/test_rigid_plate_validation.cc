@@ -13,9 +13,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 #include "test_sinks.h"
+#include "seiche/core/geometry.h"
 #include "seiche/coupler/coupled_model.h"
 #include "seiche/fluid/fluid_model.h"
 
@@ -102,4 +105,53 @@ TEST(RigidPlateValidation, TwoCompartmentsHoldTheirLevels) {
   EXPECT_LT(std::abs(diff_late - diff_early), 0.001);
   EXPECT_GT(diff_late, 0.035);
   EXPECT_NEAR(fx_mean, fx_expected, 0.05 * fx_expected);
+}
+
+// fluid.settle_time beside a rigid plate leaning by 1.5 degrees, in the
+// low-dissipation water (Wendland C2, alpha = 0.02, delta-SPH 0.1,
+// `no_tension`), dx = 3 mm. The lattice is cut to the plate, which its rows
+// do not fit, and the settling moves the water up to it. The coupler keeps
+// the settling particles out of the structures it holds (held_structure.h);
+// without that, one particle drifted into the plate while the water settled
+// and was thrown out at about 20 m/s at the first step (the water's kinetic
+// energy 1.9 J/m at 1 ms). Asserted: no particle inside the plate after the
+// settling, and the water's kinetic energy below 1e-4 J/m over the first
+// 2 ms (1.5e-6 J/m measured at 1 ms, docs/fluid.md "Settling").
+TEST(RigidPlateValidation, SettlingKeepsTheWaterOutOfALeaningPlate) {
+  SceneCommon common;
+  common.tank.length = 0.30;
+  common.tank.height = 0.25;
+  RigidWallParams plate;
+  plate.name = "plate";
+  plate.vertices = RigidWall::rectangle(Vec2(0.1485, 0.0), Vec2(0.003, 0.08), 1.5 * M_PI / 180.0);
+  fluid::FluidParams p;
+  p.dx = 0.003;
+  p.water = {{Vec2(0.0, 0.0), Vec2(0.30, 0.10)}};
+  p.threads = 1;
+  p.kernel = fluid::KernelType::wendland_c2;
+  p.smoothing_ratio = 1.33;
+  p.viscosity.alpha = 0.02;
+  p.viscosity.beta = 0.0;
+  p.xsph = 0.0;
+  p.delta = 0.1;
+  p.free_surface = fluid::FluidParams::FreeSurface::no_tension;
+  p.settle_time = 0.5;
+  auto water = std::make_shared<fluid::FluidModel>(p, common, std::vector<std::vector<Vec2>>{plate.vertices});
+  CouplingParams params;
+  params.rigid_walls = {plate};
+  CoupledModel model({water, water}, {}, params, common.body_force);
+  model.start();
+  int inside = 0;
+  for (const Vec2& x : water->positions()) inside += point_in_polygon(x, plate.vertices);
+  double t = 0.0, largest = 0.0;
+  while (t < 0.002) {
+    const double dt = model.stable_dt();
+    model.step(t, dt);
+    t += dt;
+    largest = std::max(largest, model.kinetic_energy_fluid());
+  }
+  std::printf("rigid plate leaning 1.5 deg, dx 3 mm, settled 0.5 s: %d particles inside the plate, largest kinetic "
+              "energy of the water over the first 2 ms %.2e J/m\n", inside, largest);
+  EXPECT_EQ(inside, 0);
+  EXPECT_LT(largest, 1e-4);
 }

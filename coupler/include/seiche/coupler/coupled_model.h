@@ -11,6 +11,7 @@
 // lambda n dt in total, equal and opposite to what the structure receives.
 #pragma once
 
+#include <deque>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -21,6 +22,7 @@
 #include "seiche/core/scene.h"
 #include "seiche/coupler/detection.h"
 #include "seiche/coupler/energy_budget.h"
+#include "seiche/coupler/held_structure.h"
 #include "seiche/coupler/interfaces.h"
 #include "seiche/coupler/invader_block.h"
 #include "seiche/coupler/rigid_wall.h"
@@ -56,6 +58,11 @@ struct CouplingParams {
   /// step, explicit; each pass costs one more fluid force pass).
   int load_iterations = 0;
   bool energy_budget = true;
+  /// The structures start undeformed in the water and are bent into their
+  /// initial shape over the first half of the water's settling
+  /// (fluid.settle_time), held there for the second half: the water is
+  /// pushed aside by the bend instead of being cut to the bent outline.
+  bool bend_in = false;
   std::vector<RigidWallParams> rigid_walls;
 
   /// Reads and validates the section; walls must lie inside the tank over
@@ -94,10 +101,14 @@ class CoupledModel final : public Model {
   /// Rigid walls of `params` are built here and appended after `structures`.
   CoupledModel(FluidPart fluid, std::vector<StructurePart> structures, CouplingParams params,
                BodyForce body_force);
+  // The water's settling step calls back into this object.
+  CoupledModel(const CoupledModel&) = delete;
+  CoupledModel& operator=(const CoupledModel&) = delete;
 
   double stable_dt() const override;
   /// Starts the fluid and structure models (fluid.settle_time settles the
-  /// water against the structures where they start).
+  /// water against the structures where they start, or, with
+  /// coupling.bend_in, while they bend into it).
   void start() override;
   void step(double t, double dt) override;
   void record(TimeSeriesSink& out) const override;
@@ -129,7 +140,9 @@ class CoupledModel final : public Model {
   double kinetic_energy_fluid() const;
 
  private:
-  void set_barriers();
+  /// The water's walls where the given structures are (the structures, or held ones while the water settles).
+  void set_barriers(const std::vector<const Structure*>& structures);
+  void settling_step(double t, double dt);
   double detector_options_tolerance() const;
   // The phases of step(), in its order.
   void predict(double t, double dt);
@@ -150,6 +163,8 @@ class CoupledModel final : public Model {
   FluidPart fluid_;
   std::vector<StructurePart> structures_;
   std::vector<const Structure*> structure_ptrs_;
+  std::deque<HeldStructure> held_;  // while the water settles (fluid.settle_time), then none
+  std::vector<const Structure*> held_ptrs_;
   CouplingParams params_;
   BodyForce body_force_;
   ContactDetector detector_;

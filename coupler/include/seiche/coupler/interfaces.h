@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,11 @@ class Structure {
   virtual Vec2 position(int node) const = 0;
   /// Velocity of the current trial state (m/s).
   virtual Vec2 velocity(int node) const = 0;
+  /// Where the node is in the structure's undeformed shape (m): a plate's
+  /// mesh before its static start or release, a rigid wall where it is. The
+  /// coupler bends the structure in from there while the water settles
+  /// (coupling.bend_in).
+  virtual Vec2 undeformed_position(int node) const { return position(node); }
   /// Acceleration of a structure whose motion is prescribed (m/s^2): the
   /// water's boundary continues its pressure into the structure with it
   /// (dp/dn = rho (b - a) . n). Zero for a structure that responds to its
@@ -183,6 +189,18 @@ class ParticleSystem {
   }
   /// Largest dt the fluid allows now (s).
   virtual double stable_dt() const = 0;
+
+  /// How long the particles settle before the first step (s), 0 if they do
+  /// not. While they settle the coupler holds the structures (and may bend
+  /// them in: coupling.bend_in) through set_settling_step.
+  virtual double settle_time() const { return 0.0; }
+  /// Called in each settling step between the drift and the force pass,
+  /// with the settling time at the step's start and the step (s), as
+  /// correct(), add_force() and set_barriers() are within a step: there the
+  /// coupler keeps the particles out of the held structures and sets the
+  /// barriers the force pass sees. A particle system that does not settle
+  /// never calls it.
+  virtual void set_settling_step(std::function<void(double t, double dt)> step) { (void)step; }
 };
 
 }  // namespace seiche::coupling

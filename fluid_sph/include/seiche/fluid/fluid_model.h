@@ -100,6 +100,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   /// Not after a step that ended with a Shepard re-initialisation (it cannot
   /// be taken back): returns false there.
   bool redo_final_pass(double t, double dt) override;
+  double settle_time() const override { return params_.settle_time; }
+  void set_settling_step(std::function<void(double t, double dt)> step) override { settling_step_ = std::move(step); }
 
   // --- state and diagnostics ---
   const FluidParams& params() const { return params_; }
@@ -227,6 +229,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   bool settled_ = false;   // fluid.settle_time: done (or none asked)
   bool settling_ = false;  // within settle(): the body force of t = 0
   std::int64_t n_settle_steps_ = 0;
+  std::function<void(double, double)> settling_step_;  // the coupler's part of a settling step (held structures)
   double step_dt_ = 0.0;
   std::size_t n_excluded_sites_ = 0;
   std::int64_t n_reflections_ = 0;

@@ -157,6 +157,7 @@ class PlateSystem : public Model, public coupling::Structure {
   Vec2 position_old(int node) const override;
   Vec2 position(int node) const override;
   Vec2 velocity(int node) const override;
+  Vec2 undeformed_position(int node) const override;
   void solve_step(double t, double dt, const std::vector<coupling::NodalLoad>& loads) override;
   void compliance(const std::vector<coupling::NodalLoad>& loads, std::vector<Vec2>& du) const override;
   LoadWeights load_weights(double dt) const override;
