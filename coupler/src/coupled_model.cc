@@ -77,31 +77,50 @@ void CoupledModel::start() {
     if (p.model) p.model->start();
   if (fluid_.model) fluid_.model->start();  // after set_barriers (constructor): the water sees the structures
   if (held_.empty()) return;
+  release_held();
   set_barriers(structure_ptrs_);  // the settling's last: where they start, at rest
+}
+
+CoupledModel::~CoupledModel() { release_held(); }
+
+// After the settling, or instead of it (a resumed run), or when the model goes.
+void CoupledModel::release_held() {
+  if (held_.empty()) return;
+  fluid_.particles->set_settling_step({});
   held_ptrs_.clear();
   held_.clear();
 }
+
+namespace {
+
+// The contact's correction of invader j (Eq. 14's dx and lambda n): the
+// particle is moved out, and the multiplier enters its final kick.
+void correct_invader(ParticleSystem& fluid, const Contact& c, double lambda, const Vec2& dx, double dt) {
+  fluid.correct(c.particle, dx, dx / dt);
+  fluid.add_force(c.particle, lambda * c.normal);
+}
+
+}  // namespace
 
 // One step of the water's settling (fluid.settle_time), between its drift and
 // its force pass: the held structures move to the step's end, the particles
 // that crossed them are put back (the invader block against a structure that
 // does not answer: dx = g n), and the force pass sees them there.
 void CoupledModel::settling_step(double t, double dt) {
-  for (HeldStructure& h : held_) h.move_to(t + dt);
+  for (HeldStructure& h : held_) h.solve_step(t, dt, {});
   std::vector<Contact> found;
   detector_.detect(held_ptrs_, *fluid_.particles, found);
   ParticleSystem& fluid = *fluid_.particles;
+  BlockOptions opts;
+  opts.max_active_set_iterations = params_.active_set_max_iterations;
   for (std::size_t k = 0; k < held_.size() && !found.empty(); ++k) {
     std::vector<Contact> mine;
     for (const Contact& c : found)
       if (c.structure == static_cast<int>(k)) mine.push_back(c);
     if (mine.empty()) continue;
-    const BlockSolution sol = solve_invader_block(mine, fluid.masses(), dt, held_[k], {});
-    for (std::size_t q = 0; q < mine.size(); ++q) {
-      if (sol.lambda[q] == 0.0) continue;
-      fluid.correct(mine[q].particle, sol.particle_dx[q], sol.particle_dx[q] / dt);
-      fluid.add_force(mine[q].particle, sol.lambda[q] * mine[q].normal);
-    }
+    const BlockSolution sol = solve_invader_block(mine, fluid.masses(), dt, held_[k], {}, opts);
+    for (std::size_t q = 0; q < mine.size(); ++q)
+      if (sol.lambda[q] != 0.0) correct_invader(fluid, mine[q], sol.lambda[q], sol.particle_dx[q], dt);
   }
   set_barriers(held_ptrs_);
   for (HeldStructure& h : held_) h.accept_step();
@@ -354,11 +373,8 @@ void CoupledModel::measure_residual_overlap() {
 
 void CoupledModel::correct_invaders(double dt) {
   ParticleSystem& fluid = *fluid_.particles;
-  for (std::size_t j = 0; j < contacts_.size(); ++j) {
-    if (lambda_[j] == 0.0) continue;
-    fluid.correct(contacts_[j].particle, corrections_[j], corrections_[j] / dt);
-    fluid.add_force(contacts_[j].particle, lambda_[j] * contacts_[j].normal);
-  }
+  for (std::size_t j = 0; j < contacts_.size(); ++j)
+    if (lambda_[j] != 0.0) correct_invader(fluid, contacts_[j], lambda_[j], corrections_[j], dt);
 }
 
 void CoupledModel::final_kick(double t, double dt) {
@@ -443,6 +459,7 @@ void CoupledModel::restore_state(const StateArchive& in, const std::string& p) {
   energy_.work_contact_fluid = e[2];
   energy_.work_contact_structures = e[3];
   energy_.work_pressure_structures = e[4];
+  release_held();  // a resumed run does not settle again
   set_barriers(structure_ptrs_);  // as accept() left them: the water's walls where the structures now are
 }
 

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "seiche/core/errors.h"
+
 namespace seiche::coupling {
 
 HeldStructure::HeldStructure(const Structure& s, double bend_time) : s_(s), bend_time_(bend_time) {
@@ -34,6 +36,17 @@ void HeldStructure::move_to(double t) {
     v_[k] = rate * d;
     a_[k] = accel * d;
   }
+}
+
+void HeldStructure::solve_step(double t, double dt, const std::vector<NodalLoad>&) {
+  move_to(t + dt);
+  solved_ = true;
+}
+
+void HeldStructure::accept_step() {
+  if (!solved_) throw RunError("held structure '" + name() + "': accept_step() without a solve_step()");
+  x_old_ = x_;
+  solved_ = false;
 }
 
 void HeldStructure::compliance(const std::vector<NodalLoad>&, std::vector<Vec2>& du) const {

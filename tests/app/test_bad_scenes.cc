@@ -101,6 +101,14 @@ INSTANTIATE_TEST_SUITE_P(
              kBase + "fluid: {dx: 0.005, threads: 1, water: {depth: 0.05}}\ncoupling: {bend_in: true}\n", "",
              "scene.yaml:15: coupling.bend_in: value true: the structures bend in while the water settles: give "
              "fluid.settle_time > 0"},
+        // With bend_in the lattice is cut to the upright plate; a wall is
+        // checked against the shape the plate bends into too.
+        Case{"wall_in_the_way_of_a_bend_in",
+             kBase + "      initial: {static: true, release_tip_deflection: 0.01}\n"
+                     "fluid: {dx: 0.005, threads: 1, water: {depth: 0.05}, settle_time: 0.01}\n"
+                     "coupling: {bend_in: true, rigid_walls: [{name: w, shape: rectangle, corner: [0.156, 0.07], "
+                     "size: [0.01, 0.005]}]}\n",
+             "", "scene.yaml:16: coupling.rigid_walls[0]: rigid wall 'w' overlaps plate 0 (solid.plates[0])"},
         Case{"set_out_of_range", kBase, "--set solid.plates[0].degree=3",
              "--set: solid.plates[0].degree: value 3: out of range; allowed: integers in [1, 2]"},
         // Sizes the machine cannot hold are refused before anything is made

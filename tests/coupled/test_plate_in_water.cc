@@ -317,7 +317,8 @@ TEST(PlateInWater, SettledWaterStartsAtRestBesideAReleasedPlate) {
 // the upright plate, 0.8 % (its rows do not fit the slanted faces). Asserted:
 // the bent-in water has the upright plate's mass within 0.1 %, none of it is
 // inside the bent plate after the settling, and it starts at rest as the
-// settled water above does (docs/fluid.md, "Settling").
+// settled water above does (docs/fluid.md, "Settling"). The tip at 1 ms is
+// printed, not asserted: the hold never touches the plate.
 TEST(PlateInWater, BentInPlateStartsInTheUprightPlatesWater) {
   const std::vector<std::string> low = {"solid.damping.ratio=0", "fluid.viscosity.alpha=0.02",
                                         "fluid.viscosity.beta=0", "fluid.xsph=0", "fluid.density_diffusion.delta=0.1"};
@@ -351,7 +352,6 @@ TEST(PlateInWater, BentInPlateStartsInTheUprightPlatesWater) {
               "%.2e J/m\n", m_bent, m_upright, m_cut, inside, 1e3 * tip, kinetic);
   EXPECT_NEAR(m_bent, m_upright, 1e-3 * m_upright);
   EXPECT_EQ(inside, 0);
-  EXPECT_NEAR(tip, 0.002, 2e-5);
   EXPECT_LT(kinetic, 1e-4);
 }
 

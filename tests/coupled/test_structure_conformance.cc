@@ -1,7 +1,8 @@
 // What every coupling::Structure must do for the coupler (issue 15, "a
 // conformance suite"; the contract is in coupler/interfaces.h), checked on
 // each implementation: the deal.II plate (solid_dealii), the rigid wall
-// (coupler/), and the spring fake of the coupler's tests.
+// (coupler/), a structure the coupler holds while the water settles, and the
+// spring fake of the coupler's tests.
 //   - solve_step restarts from the accepted state, and leaves it alone;
 //   - position() follows the trial state, accept_step() commits it;
 //   - the call order is checked at run time: an accept_step() without a
@@ -25,6 +26,7 @@
 #include "scene_loader.h"
 #include "seiche/core/errors.h"
 #include "seiche/core/state.h"
+#include "seiche/coupler/held_structure.h"
 #include "seiche/coupler/rigid_wall.h"
 #include "seiche/solid/solid.h"
 
@@ -69,6 +71,21 @@ std::vector<Subject> subjects() {
              std::vector<Vec2>{{0, 0}, {0.01, 0}, {0.01, 0.01}, {0, 0.01}}, K));
        },
        1e-3, true},
+      {"held_structure",
+       [] {
+         // The spring fake, displaced, bent in over 10 ms (the coupler's hold while the water settles).
+         struct Owned {
+           coupling::testing::SpringStructure spring{std::vector<Vec2>{{0, 0}, {0.01, 0}, {0.01, 0.01}, {0, 0.01}},
+                                                     Eigen::MatrixXd::Identity(8, 8) * 100.0};
+           std::unique_ptr<coupling::HeldStructure> held;
+         };
+         auto owned = std::make_shared<Owned>();
+         for (int k = 0; k < 4; ++k) owned->spring.u_new.segment<2>(2 * k) = Vec2(0.001 * k, 0.0005);
+         owned->spring.u_old = owned->spring.u_new;
+         owned->held = std::make_unique<coupling::HeldStructure>(owned->spring, 0.01);
+         return std::shared_ptr<Structure>(owned, owned->held.get());
+       },
+       1e-3, false},
   };
 }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include "fakes.h"
+#include "seiche/core/errors.h"
 #include "seiche/coupler/held_structure.h"
 
 using namespace seiche;
@@ -54,20 +55,28 @@ TEST(HeldStructure, BentInFromRestToRest) {
   EXPECT_NEAR((held.position(2) - Vec2(1, 1) - 0.5 * d).norm(), 0.0, 1e-15);
   EXPECT_NEAR((held.velocity(2) - 15.0 / (8.0 * T) * d).norm(), 0.0, 1e-14);
   EXPECT_NEAR(held.prescribed_acceleration(2).norm(), 0.0, 1e-13);
-  // The velocity is the position's rate (central difference).
-  const double t = 0.3 * T, e = 1e-6;
-  held.move_to(t - e);
-  const Vec2 before = held.position(1);
-  held.move_to(t + e);
-  const Vec2 after = held.position(1);
-  held.move_to(t);
-  EXPECT_NEAR(((after - before) / (2 * e) - held.velocity(1)).norm(), 0.0, 1e-8);
-  // The old position is the accepted one.
+  // The velocity is the position's rate and the acceleration the velocity's
+  // (central differences), at s = 0.3 and 0.7.
+  for (double t : {0.3 * T, 0.7 * T}) {
+    const double e = 1e-6;
+    held.move_to(t - e);
+    const Vec2 x0 = held.position(1), v0 = held.velocity(1);
+    held.move_to(t + e);
+    const Vec2 x1 = held.position(1), v1 = held.velocity(1);
+    held.move_to(t);
+    EXPECT_NEAR(((x1 - x0) / (2 * e) - held.velocity(1)).norm(), 0.0, 1e-8) << t;
+    EXPECT_NEAR(((v1 - v0) / (2 * e) - held.prescribed_acceleration(1)).norm(), 0.0, 1e-6) << t;
+    EXPECT_GT(held.prescribed_acceleration(1).norm(), 0.01) << t;
+  }
+  // solve_step(t, dt) moves it to t + dt; the old position is the accepted one.
+  held.solve_step(0.2 * T, 0.1 * T, {});
   const Vec2 accepted = held.position(1);
   held.accept_step();
-  held.move_to(0.8 * T);
+  held.solve_step(0.3 * T, 0.5 * T, {});
   EXPECT_EQ(held.position_old(1), accepted);
   EXPECT_NE(held.position(1), accepted);
+  held.accept_step();
+  EXPECT_THROW(held.accept_step(), RunError);
   // At and after T: where the structure starts, at rest.
   for (double t_end : {T, 2.0 * T}) {
     held.move_to(t_end);

@@ -104,6 +104,7 @@ class CoupledModel final : public Model {
   // The water's settling step calls back into this object.
   CoupledModel(const CoupledModel&) = delete;
   CoupledModel& operator=(const CoupledModel&) = delete;
+  ~CoupledModel() override;
 
   double stable_dt() const override;
   /// Starts the fluid and structure models (fluid.settle_time settles the
@@ -143,6 +144,7 @@ class CoupledModel final : public Model {
   /// The water's walls where the given structures are (the structures, or held ones while the water settles).
   void set_barriers(const std::vector<const Structure*>& structures);
   void settling_step(double t, double dt);
+  void release_held();
   double detector_options_tolerance() const;
   // The phases of step(), in its order.
   void predict(double t, double dt);
@@ -163,7 +165,7 @@ class CoupledModel final : public Model {
   FluidPart fluid_;
   std::vector<StructurePart> structures_;
   std::vector<const Structure*> structure_ptrs_;
-  std::deque<HeldStructure> held_;  // while the water settles (fluid.settle_time), then none
+  std::deque<HeldStructure> held_;  // until the water has settled (fluid.settle_time) or the run resumed
   std::vector<const Structure*> held_ptrs_;
   CouplingParams params_;
   BodyForce body_force_;

@@ -20,7 +20,8 @@ class HeldStructure final : public Structure {
   /// `bend_time` > 0: bent in over that long (s); 0: held where `s` starts.
   HeldStructure(const Structure& s, double bend_time);
 
-  /// The trial state at settling time t (s); accept_step() makes it the accepted one.
+  /// The trial state at settling time t (s), where solve_step(t0, dt) puts
+  /// it for t = t0 + dt; accept_step() makes it the accepted one.
   void move_to(double t);
 
   std::string name() const override { return s_.name(); }
@@ -30,17 +31,20 @@ class HeldStructure final : public Structure {
   Vec2 position(int node) const override { return x_[node]; }
   Vec2 velocity(int node) const override { return v_[node]; }
   Vec2 prescribed_acceleration(int node) const override { return a_[node]; }
+  /// The shape it is bent in from (where it starts, if only held).
   Vec2 undeformed_position(int node) const override { return x_ref_[node]; }
-  void solve_step(double, double, const std::vector<NodalLoad>&) override {}
+  /// Moves to t + dt, whatever the loads: it does not answer them.
+  void solve_step(double t, double dt, const std::vector<NodalLoad>& loads) override;
   void compliance(const std::vector<NodalLoad>& loads, std::vector<Vec2>& du) const override;
   LoadWeights load_weights(double) const override { return {0.0, 1.0}; }
-  void accept_step() override { x_old_ = x_; }
+  void accept_step() override;
 
  private:
   const Structure& s_;
   double bend_time_;
   std::vector<Vec2> x_ref_, x_start_;  // undeformed, and where the run starts
   std::vector<Vec2> x_old_, x_, v_, a_;
+  bool solved_ = false;
 };
 
 }  // namespace seiche::coupling
