@@ -93,6 +93,19 @@ void CoupledModel::release_held() {
 
 namespace {
 
+// The contacts of structure k (an invader touches one structure only), and
+// where each is in `all`.
+std::vector<Contact> contacts_of(const std::vector<Contact>& all, std::size_t k, std::vector<std::size_t>& ids) {
+  std::vector<Contact> mine;
+  ids.clear();
+  for (std::size_t j = 0; j < all.size(); ++j)
+    if (all[j].structure == static_cast<int>(k)) {
+      ids.push_back(j);
+      mine.push_back(all[j]);
+    }
+  return mine;
+}
+
 // The contact's correction of invader j (Eq. 14's dx and lambda n): the
 // particle is moved out, and the multiplier enters its final kick.
 void correct_invader(ParticleSystem& fluid, const Contact& c, double lambda, const Vec2& dx, double dt) {
@@ -108,15 +121,13 @@ void correct_invader(ParticleSystem& fluid, const Contact& c, double lambda, con
 // does not answer: dx = g n), and the force pass sees them there.
 void CoupledModel::settling_step(double t, double dt) {
   for (HeldStructure& h : held_) h.solve_step(t, dt, {});
-  std::vector<Contact> found;
-  detector_.detect(held_ptrs_, *fluid_.particles, found);
+  detector_.detect(held_ptrs_, *fluid_.particles, found_);
   ParticleSystem& fluid = *fluid_.particles;
   BlockOptions opts;
   opts.max_active_set_iterations = params_.active_set_max_iterations;
-  for (std::size_t k = 0; k < held_.size() && !found.empty(); ++k) {
-    std::vector<Contact> mine;
-    for (const Contact& c : found)
-      if (c.structure == static_cast<int>(k)) mine.push_back(c);
+  std::vector<std::size_t> ids;
+  for (std::size_t k = 0; k < held_.size() && !found_.empty(); ++k) {
+    const std::vector<Contact> mine = contacts_of(found_, k, ids);
     if (mine.empty()) continue;
     const BlockSolution sol = solve_invader_block(mine, fluid.masses(), dt, held_[k], {}, opts);
     for (std::size_t q = 0; q < mine.size(); ++q)
@@ -230,12 +241,7 @@ double CoupledModel::solve_blocks(double t, double dt) {
   for (std::size_t k = 0; k < structures_.size(); ++k) {
     report_.force[k] = Vec2::Zero();
     std::vector<std::size_t> ids;
-    std::vector<Contact> mine;
-    for (std::size_t j = 0; j < contacts_.size(); ++j)
-      if (contacts_[j].structure == static_cast<int>(k)) {
-        ids.push_back(j);
-        mine.push_back(contacts_[j]);
-      }
+    const std::vector<Contact> mine = contacts_of(contacts_, k, ids);
     if (mine.empty() && loads_[k].empty()) continue;
     Structure& s = *structures_[k].structure;
     BlockOptions opts;

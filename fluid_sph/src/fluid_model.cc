@@ -994,9 +994,9 @@ void FluidModel::shift_particles(double dt) {
 // Time stepping (kick-drift-kick).
 
 // fluid.settle_time: before the first step, the water is stepped for that
-// long under b(0), with the barriers as the coupler sets them (the structures
-// held where they start, or bent into it: coupling.bend_in), and all its velocities are set to zero at each
-// peak of its kinetic energy (kinetic damping, Cundall 1976's dynamic
+// long under b(0), with the barriers as the coupler sets them (the
+// structures held where they start, or bent into it: coupling.bend_in), and
+// all its velocities are set to zero at each peak of its kinetic energy (kinetic damping, Cundall 1976's dynamic
 // relaxation), so the misfit of the lattice around a structure that starts
 // deformed goes out as motion that is stopped, not as heat or noise. The run
 // then starts at rest from the settled state, at t = 0 and step 0. A coupler

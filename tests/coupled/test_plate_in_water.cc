@@ -336,17 +336,16 @@ TEST(PlateInWater, BentInPlateStartsInTheUprightPlatesWater) {
   run_scene(upright, "wet_free_vibration.yaml", with({release + "0"}), 0.0);  // the scene's own release is 5 mm
   run_scene(cut, "wet_free_vibration.yaml", with({release + "0.002"}), 0.0);
   run_scene(bent, "wet_free_vibration.yaml", with({release + "0.002", "fluid.settle_time=0.2", "coupling.bend_in=true"}),
-            0.001);
+            0.0);
   const double m_upright = water_mass(upright), m_cut = water_mass(cut), m_bent = water_mass(bent);
-  int inside = 0;
-  const double tip = bent.plate->tip_displacement().x();
-  const double kinetic = bent.s["kinetic_energy_fluid"].back();
-  {
-    CoupledRun settled;
-    run_scene(settled, "wet_free_vibration.yaml", with({release + "0.002", "fluid.settle_time=0.2", "coupling.bend_in=true"}),
-              0.0);
-    inside = particles_inside(settled);
+  const int inside = particles_inside(bent);  // after the settling
+  for (double t = 0.0; t < 0.001 - 1e-12;) {
+    const double dt = std::min(bent.coupled->stable_dt(), 0.001 - t);
+    bent.coupled->step(t, dt);
+    t += dt;
   }
+  const double tip = bent.plate->tip_displacement().x();
+  const double kinetic = bent.coupled->kinetic_energy_fluid();
   std::printf("bent-in release, dx 3 mm, 0.2 s of settling: water %.4f kg/m (upright plate %.4f, cut to the bent plate "
               "%.4f), %d particles inside the bent plate; at 1 ms the tip at %.4f mm, the water's kinetic energy "
               "%.2e J/m\n", m_bent, m_upright, m_cut, inside, 1e3 * tip, kinetic);

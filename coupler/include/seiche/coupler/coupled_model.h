@@ -188,7 +188,7 @@ class CoupledModel final : public Model {
   std::vector<Contact> contacts_;
   std::vector<double> lambda_;
   std::vector<Vec2> corrections_;  // each contact's particle correction dx (m)
-  std::vector<Contact> found_;     // detection of a later contact pass
+  std::vector<Contact> found_;     // detection of a later contact pass, or of a settling step
   CouplingStepReport report_;
   EnergyBudget energy_;
   StepTiming timing_;
