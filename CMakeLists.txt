@@ -16,8 +16,16 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SEICHE_WITH_DEALII "Build the deal.II plate solver (solid_dealii) and the seiche application" ON)
 option(SEICHE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SEICHE_BUILD_BENCHMARKS "Build the speed benchmarks" ON)
+# Off by default: the binaries run on any x86-64. On, every target is built for
+# the building machine's instruction set (AVX2 / AVX-512 where it has them):
+# faster force passes, results equal to rounding only, and binaries that may
+# not run on another machine (docs/performance.md, "The build").
+option(SEICHE_NATIVE "Build for this machine's CPU (-march=native)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(SEICHE_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -798,19 +798,53 @@ void FluidModel::force_loop() {
   const ForcePass P = make_force_pass();
 #pragma omp parallel num_threads(n_threads_)
   {
-    Vec2* my_walls = P.wall_images ? wall_buffer_.data() + 2 * P.n_walls * omp_get_thread_num() : nullptr;
-    double* my_power = power_buffer_.data() + kPad * omp_get_thread_num();
+    const int th = omp_get_thread_num(), nt = omp_get_num_threads();
+    Vec2* my_walls = P.wall_images ? wall_buffer_.data() + 2 * P.n_walls * th : nullptr;
+    double* my_power = power_buffer_.data() + kPad * th;
+#pragma omp single
+    split_bands(P, nt);
     clear_rates(P);
     for (int colour = 0; colour < 2; ++colour) {
-      // Round-robin bands: the water fills the lowest rows.
-#pragma omp for schedule(static, 1)
-      for (int band = colour; band < P.n_bands; band += 2)
-        sweep_band<kBarriers, kVisc, kKernel, kBudget>(P, band, my_walls, my_power);
+      const int* first = band_split_.data() + colour * (nt + 1);
+      for (int q = first[th]; q < first[th + 1]; ++q)
+        sweep_band<kBarriers, kVisc, kKernel, kBudget>(P, colour + 2 * q, my_walls, my_power);
+#pragma omp barrier
     }
 #pragma omp for schedule(static)
     for (long i = 0; i < P.n; ++i) P.xsph[i] *= P.eps;
   }
   finish_force_pass(P);
+}
+
+// Each colour's bands (colour, colour + 2, ...) cut into one run of adjacent
+// bands per thread, with about equal numbers of entries. The particles are
+// stored in cell order (reorder_by_cell), so a thread sweeps the particles
+// whose state its own share of the per-particle loops (schedule(static), by
+// index) wrote, and the entries its share of the packing wrote; with every
+// other band to each thread, half of the pass's data moved between the
+// cores. Which thread sweeps a band does not change the order in which a
+// particle's rates are added, so the rates are as before, bit for bit.
+void FluidModel::split_bands(const ForcePass& P, int n_threads) {
+  band_split_.assign(2 * static_cast<std::size_t>(n_threads + 1), 0);
+  auto entries = [&](int band) {
+    const int r0 = band * P.reach, r1 = std::min(P.ny, r0 + P.reach);
+    return static_cast<long>(grid_.cell_begin(r1 * P.nx) - grid_.cell_begin(r0 * P.nx));
+  };
+  for (int colour = 0; colour < 2; ++colour) {
+    int* first = band_split_.data() + colour * (n_threads + 1);
+    const int n_colour = (P.n_bands - colour + 1) / 2;  // bands colour, colour + 2, ... below n_bands
+    long total = 0;
+    for (int q = 0; q < n_colour; ++q) total += entries(colour + 2 * q);
+    long sum = 0;
+    int q = 0;
+    for (int t = 1; t < n_threads; ++t) {
+      // A band goes to the earlier thread while its middle is below the thread's share.
+      while (q < n_colour && 2 * (sum + entries(colour + 2 * q)) - entries(colour + 2 * q) <= 2 * total * t / n_threads)
+        sum += entries(colour + 2 * q++);
+      first[t] = q;
+    }
+    first[n_threads] = n_colour;
+  }
 }
 
 // The per-thread power and wall-load buffers summed in thread order.

@@ -174,6 +174,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   void particle_sums(const ForcePass& P, int cell, int cx, int cy, int ki, bool check, int y0, int y1,
                      const bool* lower_images, Vec2* my_walls, double* my_power) const;
   void finish_force_pass(const ForcePass& P);
+  void split_bands(const ForcePass& P, int n_threads);
   template <KernelType kKernel>
   void force_loop_for(bool laminar);  // the force_loop for the barriers and viscosity model
   void shepard_filter();
@@ -271,6 +272,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   FluidContext context() const { return {params_, kernel_, eos_, tank_, grid_, n_threads_}; }
   std::vector<seiche::coupling::BarrierLoad> wall_loads_;
   std::vector<Vec2> wall_buffer_;  // per thread: 2 loads per wall
+  // Per colour, the first of each thread's bands in that colour's list (split_bands).
+  std::vector<int> band_split_;
   // The power the structure ghosts' pair forces put into the water (its
   // kinetic and its internal energy) in the last force pass, per thread
   // (padded to a cache line), and its integral over the steps: set beside
