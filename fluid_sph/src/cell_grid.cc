@@ -15,15 +15,16 @@ CellGrid::CellGrid(const Vec2& lo, const Vec2& hi, double cell_size, int reach)
   start_.assign(static_cast<std::size_t>(n_cells()) + 1, 0);
 }
 
-void CellGrid::build(const double* x, const double* y, std::size_t n) {
+void CellGrid::build(const double* x, const double* y, std::size_t n, int threads) {
   cell_of_point_.resize(n);
   order_.resize(n);
   std::fill(start_.begin(), start_.end(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int c = cell_of(x[i], y[i]);
-    cell_of_point_[i] = c;
-    ++start_[c + 1];
-  }
+  // The cells in parallel; the counts and the placement in one sweep (a
+  // counting sort split by threads was slower at these sizes).
+  const long n_points = static_cast<long>(n);
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+  for (long i = 0; i < n_points; ++i) cell_of_point_[i] = cell_of(x[i], y[i]);
+  for (std::size_t i = 0; i < n; ++i) ++start_[cell_of_point_[i] + 1];
   for (int c = 0; c < n_cells(); ++c) start_[c + 1] += start_[c];
   // Stable placement (points keep their relative order inside a cell), so the
   // neighbour order, and with it every floating-point sum, is reproducible.

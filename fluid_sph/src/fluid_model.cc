@@ -307,7 +307,7 @@ void FluidModel::add_entries_and_tank_images(const std::vector<NeighbourSeed>& s
   // Tank images of the particles (EntryKind::particle), of the structure
   // images (structure_image) and of the ghosts (ghost_image: seen like
   // ghosts, no load).
-  for (std::size_t q = 0; q < n + seeds.size(); ++q) {
+  auto add_images = [&](std::size_t q) {
     const bool seed = q >= n;
     const NeighbourSeed* sd = seed ? &seeds[q - n] : nullptr;
     const Vec2 p0 = seed ? sd->x : pos_[q];
@@ -336,7 +336,25 @@ void FluidModel::add_entries_and_tank_images(const std::vector<NeighbourSeed>& s
         push(mx, my, fx * v0.x(), fy * v0.y(), rho_g, src, image_kind, wall, eta, m, Vec2(sx * a0.x(), sy * a0.y()));
       }
     }
+  };
+  // Only the particles within the support of a wall have images: found in
+  // parallel (each thread its static share, kept in index order), then
+  // imaged in index order, so the entries are in the order of a serial sweep.
+  near_wall_.resize(static_cast<std::size_t>(n_threads_));
+  const long n_real = static_cast<long>(n);
+#pragma omp parallel num_threads(n_threads_)
+  {
+    std::vector<int>& mine = near_wall_[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.clear();
+#pragma omp for schedule(static)
+    for (long i = 0; i < n_real; ++i) {
+      const double x = pos_[i].x(), y = pos_[i].y();
+      if (x < sup || x > L - sup || y < sup || y > H - sup) mine.push_back(static_cast<int>(i));
+    }
   }
+  for (const std::vector<int>& part : near_wall_)
+    for (const int q : part) add_images(static_cast<std::size_t>(q));
+  for (std::size_t q = n; q < n + seeds.size(); ++q) add_images(q);
 }
 
 void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressure, double t) {
@@ -349,6 +367,10 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
   all_vy_.resize(n);
   all_rho_.resize(n);
   all_src_.resize(n);
+  all_kind_.resize(n);
+  all_wall_.resize(n);
+  all_eta_.resize(n);
+  all_m_.resize(n);
   const long n_real = static_cast<long>(n);
   // The velocity the rates see (predict_velocity): predicted here, or as stored.
   const double ph = predict_half_;
@@ -363,18 +385,18 @@ void FluidModel::build_neighbour_data(const std::vector<double>& rho_for_pressur
     all_vy_[i] = vel_eval_[i].y();
     all_rho_[i] = rho_for_pressure[i];
     all_src_[i] = static_cast<int>(i);
+    all_kind_[i] = EntryKind::particle;
+    all_wall_[i] = -1;
+    all_eta_[i] = 0.0;
+    all_m_[i] = mass_[i];
   }
-  all_kind_.assign(n, EntryKind::particle);
-  all_wall_.assign(n, -1);
-  all_eta_.assign(n, 0.0);
-  all_m_.assign(mass_.begin(), mass_.end());
   const Vec2 body = body_at(t);
   // The structure boundary's seeds (mirror images, ghosts: structure_boundary.h).
   std::vector<NeighbourSeed> seeds;
   boundary_->add_seeds(context(), edges_, {pos_, vel_eval_, rho_for_pressure, mass_, body}, seeds);
   add_entries_and_tank_images(seeds, rho_for_pressure, body);
   n_all_ = all_x_.size();
-  grid_.build(all_x_.data(), all_y_.data(), n_all_);
+  grid_.build(all_x_.data(), all_y_.data(), n_all_, n_threads_);
   // Cells holding an image (only near walls and structures): the force pass
   // scans a cell left of a particle's column only for images.
   cell_has_image_.assign(static_cast<std::size_t>(grid_.n_cells()), 0);
@@ -1265,6 +1287,18 @@ void FluidModel::fail_particle(std::size_t i, const std::string& what, double t)
   throw RunError(what, where.str(), t);
 }
 
+// The first particle for which `bad(i)` holds, or n: a parallel scan, so
+// that a check of every particle costs what the loops beside it cost.
+template <class Bad>
+std::size_t FluidModel::first_particle_where(Bad&& bad) const {
+  const long n = static_cast<long>(pos_.size());
+  long first = n;
+#pragma omp parallel for num_threads(n_threads_) schedule(static) reduction(min : first)
+  for (long i = 0; i < n; ++i)
+    if (i < first && bad(static_cast<std::size_t>(i))) first = i;
+  return static_cast<std::size_t>(first);
+}
+
 void FluidModel::enforce_walls(double t) {
   // A particle that overshoots a wall by less than dx within one step is
   // reflected back (position mirrored, normal velocity reversed), which is the
@@ -1272,7 +1306,11 @@ void FluidModel::enforce_walls(double t) {
   // could not repel it once it sits on the wall. Farther out is a RunError.
   const double tol = params_.dx;
   const double L = tank_.length, H = tank_.height;
-  for (std::size_t i = 0; i < pos_.size(); ++i) {
+  // Found in parallel, handled in order from the first: as a serial sweep.
+  const std::size_t first = first_particle_where([&](std::size_t i) {
+    return !std::isfinite(pos_[i].x()) || !std::isfinite(pos_[i].y()) || !tank_.contains(pos_[i]);
+  });
+  for (std::size_t i = first; i < pos_.size(); ++i) {
     Vec2& p = pos_[i];
     Vec2& v = vel_[i];
     if (!std::isfinite(p.x()) || !std::isfinite(p.y())) fail_particle(i, "position is not finite", t);
@@ -1291,7 +1329,10 @@ void FluidModel::enforce_walls(double t) {
 
 void FluidModel::check_state(double t) const {
   const double lo = params_.density_min_ratio * params_.density, hi = params_.density_max_ratio * params_.density;
-  for (std::size_t i = 0; i < pos_.size(); ++i) {
+  const std::size_t first = first_particle_where([&](std::size_t i) {
+    return !std::isfinite(vel_[i].x()) || !std::isfinite(vel_[i].y()) || !(rho_[i] >= lo && rho_[i] <= hi);
+  });
+  for (std::size_t i = first; i < pos_.size(); ++i) {
     if (!std::isfinite(vel_[i].x()) || !std::isfinite(vel_[i].y())) fail_particle(i, "velocity is not finite", t);
     if (!(rho_[i] >= lo && rho_[i] <= hi)) {
       std::ostringstream s;

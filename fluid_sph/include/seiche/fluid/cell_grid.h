@@ -45,8 +45,8 @@ class CellGrid {
   }
   int cell_of(double x, double y) const { return cell_y(y) * nx_ + cell_x(x); }
 
-  /// Bin n points given by coordinate arrays x[i], y[i].
-  void build(const double* x, const double* y, std::size_t n);
+  /// Bin n points given by coordinate arrays x[i], y[i] (their cells found on `threads` threads).
+  void build(const double* x, const double* y, std::size_t n, int threads = 1);
 
   const std::vector<int>& order() const { return order_; }
   /// Cell index of each point of the last build.

@@ -192,6 +192,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   Vec2 body_at(double t) const { return body_(settling_ ? 0.0 : t); }
   void reorder_by_cell();
   void enforce_walls(double t);
+  template <class Bad>
+  std::size_t first_particle_where(Bad&& bad) const;
   void check_state(double t) const;
   /// Whether real particle i (at xi, yi, in `cell`) interacts with packed entry k:
   /// a particle or tank image unless the structure boundary bars the pair
@@ -274,6 +276,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   std::vector<Vec2> wall_buffer_;  // per thread: 2 loads per wall
   // Per colour, the first of each thread's bands in that colour's list (split_bands).
   std::vector<int> band_split_;
+  std::vector<std::vector<int>> near_wall_;  // per thread: the particles within the support of a tank wall
   // The power the structure ghosts' pair forces put into the water (its
   // kinetic and its internal energy) in the last force pass, per thread
   // (padded to a cache line), and its integral over the steps: set beside
