@@ -4,4 +4,4 @@
 file(GLOB SEICHE_COUPLER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 add_library(seiche_coupler STATIC ${SEICHE_COUPLER_SOURCES})
 target_include_directories(seiche_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(seiche_coupler PUBLIC seiche_core)
+target_link_libraries(seiche_coupler PUBLIC seiche_core PRIVATE OpenMP::OpenMP_CXX)

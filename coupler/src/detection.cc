@@ -6,6 +6,8 @@
 #include <limits>
 #include <numeric>
 
+#include <omp.h>
+
 #include "seiche/coupler/geometry.h"
 
 namespace seiche::coupling {
@@ -213,16 +215,30 @@ void ContactDetector::detect(const std::vector<const Structure*>& structures,
   const double tol = options_.tolerance;
   std::vector<StructureCache> caches(structures.size());
   std::vector<Grid> grids(structures.size());
-  std::vector<std::vector<int>> stamps(structures.size());
   for (std::size_t si = 0; si < structures.size(); ++si) {
     caches[si].read(*structures[si], tol);
     grids[si].build(caches[si], tol);
-    stamps[si].assign(caches[si].edges.size(), -1);
   }
   const auto& x0 = particles.positions_old();
   const auto& x1 = particles.positions();
-  std::vector<int> candidates;
-  for (std::size_t i = 0; i < x1.size(); ++i) {
+  // The particles in parallel, each thread its static share in index order;
+  // the shares' contacts joined in thread order are in particle order, and
+  // equal to a serial sweep's.
+  const int n_threads = std::max(1, particles.n_threads());
+  std::vector<std::vector<Contact>> found(static_cast<std::size_t>(n_threads));
+  std::vector<DetectionStats> counts(static_cast<std::size_t>(n_threads));
+  const long n = static_cast<long>(x1.size());
+#pragma omp parallel num_threads(n_threads) if (n_threads > 1)
+  {
+    const std::size_t th = static_cast<std::size_t>(omp_get_thread_num());
+    std::vector<std::vector<int>> stamps(structures.size());  // the last particle that listed each edge
+    for (std::size_t si = 0; si < structures.size(); ++si) stamps[si].assign(caches[si].edges.size(), -1);
+    std::vector<int> candidates;
+    std::vector<Contact>& mine = found[th];
+    DetectionStats& stats = counts[th];
+#pragma omp for schedule(static)
+  for (long ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
     Box path;
     path.add(x0[i]);
     path.add(x1[i]);
@@ -249,16 +265,22 @@ void ContactDetector::detect(const std::vector<const Structure*>& structures,
         }
       }
       narrow_phase(x0[i], x1[i], static_cast<int>(si), sc, candidates, tol, best,
-                   stats_.n_pair_tests);
+                   stats.n_pair_tests);
     }
     if (!in_any_box) continue;
-    ++stats_.n_in_boxes;
+    ++stats.n_in_boxes;
     Contact c;
     auto inside = [&](std::size_t si) {
       const StructureCache& sc = caches[si];
       return sc.trial.contains(x1[i]) && point_in_boundary(x1[i], sc.x_new, sc.edges);
     };
-    if (choose_contact(i, x1[i], caches, best, inside, c)) contacts.push_back(c);
+    if (choose_contact(i, x1[i], caches, best, inside, c)) mine.push_back(c);
+  }
+  }
+  for (std::size_t th = 0; th < found.size(); ++th) {
+    contacts.insert(contacts.end(), found[th].begin(), found[th].end());
+    stats_.n_in_boxes += counts[th].n_in_boxes;
+    stats_.n_pair_tests += counts[th].n_pair_tests;
   }
 }
 

@@ -36,6 +36,7 @@ class ScriptedParticles final : public ParticleSystem {
   /// empty: no wall loads.
   std::vector<std::vector<BarrierLoad>> wall_load_script;
   int force_passes = 0, redo_calls = 0;
+  int threads = 1;  // n_threads(): the coupler's loops over the particles
 
   void add(const Vec2& pos, const Vec2& vel, double mass) {
     x.push_back(pos);
@@ -46,6 +47,7 @@ class ScriptedParticles final : public ParticleSystem {
     acc.clear();  // recomputed on the next step
   }
   std::size_t n_particles() const override { return x.size(); }
+  int n_threads() const override { return threads; }
   const std::vector<Vec2>& positions_old() const override { return x_old; }
   const std::vector<Vec2>& positions() const override { return x; }
   const std::vector<Vec2>& velocities() const override { return v; }

@@ -67,6 +67,16 @@ TEST(Detection, GridEqualsBruteForceOnRandomData) {
   EXPECT_GT(n_inside_only, 10);
   // Particles away from both structures were not tested against any edge.
   EXPECT_LT(detector.stats().n_in_boxes, static_cast<std::size_t>(n) / 2);
+  // On the particle system's threads: the same contacts in the same order,
+  // the same counts.
+  const DetectionStats serial = detector.stats();
+  ps.threads = 3;
+  std::vector<Contact> parallel;
+  detector.detect(structures, ps, parallel);
+  ASSERT_EQ(parallel.size(), fast.size());
+  for (std::size_t k = 0; k < fast.size(); ++k) EXPECT_TRUE(parallel[k] == fast[k]) << "contact " << k;
+  EXPECT_EQ(detector.stats().n_in_boxes, serial.n_in_boxes);
+  EXPECT_EQ(detector.stats().n_pair_tests, serial.n_pair_tests);
 }
 
 TEST(Detection, FarParticlesCostNothing) {

@@ -189,6 +189,9 @@ class ParticleSystem {
   }
   /// Largest dt the fluid allows now (s).
   virtual double stable_dt() const = 0;
+  /// The threads the particles' own loops run on; the coupler's loops over
+  /// the particles (the invader detection) use as many.
+  virtual int n_threads() const { return 1; }
 
   /// How long the particles settle before the first step (s), 0 if they do
   /// not. While they settle the coupler holds the structures (and may bend

@@ -111,7 +111,7 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   double c0() const { return eos_.c0; }
   double time() const { return time_; }
   std::int64_t n_steps() const { return n_steps_; }
-  int n_threads() const { return n_threads_; }
+  int n_threads() const override { return n_threads_; }
   const std::vector<double>& densities() const { return rho_; }
   const std::vector<Vec2>& accelerations() const { return acc_; }
   const std::vector<int>& ids() const { return ids_; }
