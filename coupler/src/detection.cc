@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <exception>
 #include <numeric>
 
 #include <omp.h>
@@ -221,24 +222,10 @@ void ContactDetector::detect(const std::vector<const Structure*>& structures,
   }
   const auto& x0 = particles.positions_old();
   const auto& x1 = particles.positions();
-  // The particles in parallel, each thread its static share in index order;
-  // the shares' contacts joined in thread order are in particle order, and
-  // equal to a serial sweep's.
-  const int n_threads = std::max(1, particles.n_threads());
-  std::vector<std::vector<Contact>> found(static_cast<std::size_t>(n_threads));
-  std::vector<DetectionStats> counts(static_cast<std::size_t>(n_threads));
-  const long n = static_cast<long>(x1.size());
-#pragma omp parallel num_threads(n_threads) if (n_threads > 1)
-  {
-    const std::size_t th = static_cast<std::size_t>(omp_get_thread_num());
-    std::vector<std::vector<int>> stamps(structures.size());  // the last particle that listed each edge
-    for (std::size_t si = 0; si < structures.size(); ++si) stamps[si].assign(caches[si].edges.size(), -1);
-    std::vector<int> candidates;
-    std::vector<Contact>& mine = found[th];
-    DetectionStats& stats = counts[th];
-#pragma omp for schedule(static)
-  for (long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
+  // One particle's contact, if any, into `out`; `stamps` and `candidates`
+  // are its share's buffers.
+  auto detect_particle = [&](std::size_t i, std::vector<std::vector<int>>& stamps, std::vector<int>& candidates,
+                             DetectionStats& stats, std::vector<Contact>& out) {
     Box path;
     path.add(x0[i]);
     path.add(x1[i]);
@@ -264,23 +251,49 @@ void ContactDetector::detect(const std::vector<const Structure*>& structures,
           }
         }
       }
-      narrow_phase(x0[i], x1[i], static_cast<int>(si), sc, candidates, tol, best,
-                   stats.n_pair_tests);
+      narrow_phase(x0[i], x1[i], static_cast<int>(si), sc, candidates, tol, best, stats.n_pair_tests);
     }
-    if (!in_any_box) continue;
+    if (!in_any_box) return;
     ++stats.n_in_boxes;
     Contact c;
     auto inside = [&](std::size_t si) {
       const StructureCache& sc = caches[si];
       return sc.trial.contains(x1[i]) && point_in_boundary(x1[i], sc.x_new, sc.edges);
     };
-    if (choose_contact(i, x1[i], caches, best, inside, c)) mine.push_back(c);
+    if (choose_contact(i, x1[i], caches, best, inside, c)) out.push_back(c);
+  };
+  // The particles in parallel: share t is the t-th of n_shares equal index
+  // ranges, so the shares' contacts joined in share order are in particle
+  // order, and equal to a serial sweep's. A share stops at its first error
+  // (a check in the geometry), and the first share's error is thrown after
+  // the parallel region: the one a serial sweep would throw.
+  const int n_shares = std::max(1, particles.n_threads());
+  std::vector<std::vector<Contact>> found(static_cast<std::size_t>(n_shares));
+  std::vector<DetectionStats> counts(static_cast<std::size_t>(n_shares));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_shares));
+  const std::size_t n = x1.size();
+#pragma omp parallel num_threads(n_shares) if (n_shares > 1)
+  {
+    std::vector<std::vector<int>> stamps(structures.size());  // the last particle that listed each edge
+    for (std::size_t si = 0; si < structures.size(); ++si) stamps[si].assign(caches[si].edges.size(), -1);
+    std::vector<int> candidates;
+    for (int t = omp_get_thread_num(); t < n_shares; t += omp_get_num_threads()) {
+      const std::size_t share = static_cast<std::size_t>(t);
+      DetectionStats stats;  // summed here, stored once: no shared cache line written per test
+      try {
+        for (std::size_t i = n * share / n_shares; i < n * (share + 1) / n_shares; ++i)
+          detect_particle(i, stamps, candidates, stats, found[share]);
+      } catch (...) {
+        errors[share] = std::current_exception();
+      }
+      counts[share] = stats;
+    }
   }
-  }
-  for (std::size_t th = 0; th < found.size(); ++th) {
-    contacts.insert(contacts.end(), found[th].begin(), found[th].end());
-    stats_.n_in_boxes += counts[th].n_in_boxes;
-    stats_.n_pair_tests += counts[th].n_pair_tests;
+  for (std::size_t t = 0; t < found.size(); ++t) {
+    if (errors[t]) std::rethrow_exception(errors[t]);
+    contacts.insert(contacts.end(), found[t].begin(), found[t].end());
+    stats_.n_in_boxes += counts[t].n_in_boxes;
+    stats_.n_pair_tests += counts[t].n_pair_tests;
   }
 }
 

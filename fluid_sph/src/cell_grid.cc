@@ -19,8 +19,8 @@ void CellGrid::build(const double* x, const double* y, std::size_t n, int thread
   cell_of_point_.resize(n);
   order_.resize(n);
   std::fill(start_.begin(), start_.end(), 0);
-  // The cells in parallel; the counts and the placement in one sweep (a
-  // counting sort split by threads was slower at these sizes).
+  // The cells in parallel; the counts, then the placement, in serial
+  // sweeps (a counting sort split by threads was slower at these sizes).
   const long n_points = static_cast<long>(n);
 #pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
   for (long i = 0; i < n_points; ++i) cell_of_point_[i] = cell_of(x[i], y[i]);

@@ -338,18 +338,20 @@ void FluidModel::add_entries_and_tank_images(const std::vector<NeighbourSeed>& s
     }
   };
   // Only the particles within the support of a wall have images: found in
-  // parallel (each thread its static share, kept in index order), then
+  // parallel (thread t scans the t-th of n_threads_ equal index ranges), then
   // imaged in index order, so the entries are in the order of a serial sweep.
   near_wall_.resize(static_cast<std::size_t>(n_threads_));
-  const long n_real = static_cast<long>(n);
+  for (std::vector<int>& part : near_wall_) part.clear();
 #pragma omp parallel num_threads(n_threads_)
   {
-    std::vector<int>& mine = near_wall_[static_cast<std::size_t>(omp_get_thread_num())];
-    mine.clear();
-#pragma omp for schedule(static)
-    for (long i = 0; i < n_real; ++i) {
-      const double x = pos_[i].x(), y = pos_[i].y();
-      if (x < sup || x > L - sup || y < sup || y > H - sup) mine.push_back(static_cast<int>(i));
+    const int nt = omp_get_num_threads();
+    for (int t = omp_get_thread_num(); t < n_threads_; t += nt) {  // every range, whatever the team's size
+      std::vector<int>& mine = near_wall_[static_cast<std::size_t>(t)];
+      const std::size_t lo = n * t / n_threads_, hi = n * (t + 1) / n_threads_;
+      for (std::size_t i = lo; i < hi; ++i) {
+        const double x = pos_[i].x(), y = pos_[i].y();
+        if (x < sup || x > L - sup || y < sup || y > H - sup) mine.push_back(static_cast<int>(i));
+      }
     }
   }
   for (const std::vector<int>& part : near_wall_)
@@ -417,8 +419,9 @@ bool FluidModel::pair_allowed(double xi, double yi, int cell, int k) const {
 // earlier in the packed (row-major cell) order, and its equal-and-opposite
 // rates are added to both (half the kernel and pair work of a gather); a pair
 // with a mirror image only to the real particle. Every rate is then a sum in
-// an order fixed by the grid alone, so the result is bitwise the same for any
-// thread count and schedule: the grid's rows are cut into bands of `reach`
+// an order fixed by the grid alone, so the rates are bitwise the same for any
+// thread count and schedule (the structures' loads and the energy terms are
+// summed per thread, then in thread order): the grid's rows are cut into bands of `reach`
 // rows, a particle's later partners lie in its own and the next band, so the
 // even bands run in parallel, then the odd ones, without two threads writing
 // the same particle. Within a band the sweep is row-major, as the packing.

@@ -117,18 +117,25 @@ TEST(FluidModel, SameResultForAnyThreadCount) {
   FluidModel a(p, ftest::paper_common());
   p.threads = 2;
   FluidModel b(p, ftest::paper_common());
+  p.threads = 3;  // more threads than cores: the bands split three ways, unevenly
+  FluidModel c(p, ftest::paper_common());
   double t = 0.0;
   for (int k = 0; k < 40; ++k) {
     const double dt = a.stable_dt();
     ASSERT_EQ(dt, b.stable_dt());
+    ASSERT_EQ(dt, c.stable_dt());
     a.step(t, dt);
     b.step(t, dt);
+    c.step(t, dt);
     t += dt;
   }
   for (std::size_t i = 0; i < a.n_particles(); ++i) {
     ASSERT_EQ(a.positions()[i], b.positions()[i]) << i;
     ASSERT_EQ(a.velocities()[i], b.velocities()[i]) << i;
     ASSERT_EQ(a.densities()[i], b.densities()[i]) << i;
+    ASSERT_EQ(a.positions()[i], c.positions()[i]) << i;
+    ASSERT_EQ(a.velocities()[i], c.velocities()[i]) << i;
+    ASSERT_EQ(a.densities()[i], c.densities()[i]) << i;
   }
 }
 
