@@ -123,8 +123,7 @@ void CoupledModel::settling_step(double t, double dt) {
   for (HeldStructure& h : held_) h.solve_step(t, dt, {});
   detector_.detect(held_ptrs_, *fluid_.particles, found_);
   ParticleSystem& fluid = *fluid_.particles;
-  BlockOptions opts;
-  opts.max_active_set_iterations = params_.active_set_max_iterations;
+  const BlockOptions opts = block_options();
   std::vector<std::size_t> ids;
   for (std::size_t k = 0; k < held_.size() && !found_.empty(); ++k) {
     const std::vector<Contact> mine = contacts_of(found_, k, ids);
@@ -228,6 +227,12 @@ double CoupledModel::kinetic_energy_fluid() const {
   return e;
 }
 
+BlockOptions CoupledModel::block_options() const {
+  BlockOptions opts;
+  opts.max_active_set_iterations = params_.active_set_max_iterations;
+  return opts;
+}
+
 double CoupledModel::detector_options_tolerance() const { return DetectionOptions{}.tolerance; }
 
 double CoupledModel::solve_blocks(double t, double dt) {
@@ -244,8 +249,7 @@ double CoupledModel::solve_blocks(double t, double dt) {
     const std::vector<Contact> mine = contacts_of(contacts_, k, ids);
     if (mine.empty() && loads_[k].empty()) continue;
     Structure& s = *structures_[k].structure;
-    BlockOptions opts;
-    opts.max_active_set_iterations = params_.active_set_max_iterations;
+    const BlockOptions opts = block_options();
     BlockSolution sol;
     try {
       sol = StepTiming::time(timing_.block, [&] { return solve_invader_block(mine, masses, dt, s, loads_[k], opts); });

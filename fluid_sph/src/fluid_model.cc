@@ -864,8 +864,11 @@ void FluidModel::split_bands(const ForcePass& P, int n_threads) {
     int q = 0;
     for (int t = 1; t < n_threads; ++t) {
       // A band goes to the earlier thread while its middle is below the thread's share.
-      while (q < n_colour && 2 * (sum + entries(colour + 2 * q)) - entries(colour + 2 * q) <= 2 * total * t / n_threads)
-        sum += entries(colour + 2 * q++);
+      for (; q < n_colour; ++q) {
+        const long w = entries(colour + 2 * q);
+        if (2 * sum + w > 2 * total * t / n_threads) break;
+        sum += w;
+      }
       first[t] = q;
     }
     first[n_threads] = n_colour;
