@@ -10,7 +10,10 @@
 #include <iostream>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "seiche/core/errors.h"
 #include "seiche/core/output.h"
@@ -35,10 +38,21 @@ std::string clock_text(double seconds) {
 // every 10 s. The time left uses a moving average of the simulated time per
 // wall second (a weight of 0.2 per line on a terminal, 0.5 off it), so that
 // one slow or fast half second does not swing it.
+// The water's settling before t = 0 (fluid.settle_time) has a line of its
+// own, "settling: t = ...", and the run's clock starts after it.
 class Progress {
  public:
-  Progress(double t_end, bool quiet, double t0, long step0)
-      : t_end_(t_end), quiet_(quiet), tty_(isatty(STDERR_FILENO)), last_step_(step0), last_t_(t0) {}
+  Progress(double t_end, bool quiet, double t0, long step0, std::string label = "")
+      : t_end_(t_end), quiet_(quiet), tty_(isatty(STDERR_FILENO)), label_(std::move(label)), last_step_(step0),
+        last_t_(t0) {}
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  ~Progress() { done(); }
+  /// The clock and the rates start again from now (after the settling).
+  void restart() {
+    start_ = last_ = Clock::now();
+    avg_sim_rate_ = 0.0;
+  }
   void update(double t, long step, bool force = false) {
     if (quiet_) return;
     const auto now = Clock::now();
@@ -51,8 +65,8 @@ class Progress {
     avg_sim_rate_ = avg_sim_rate_ > 0.0 ? (1.0 - weight) * avg_sim_rate_ + weight * sim_rate : sim_rate;
     const double left = avg_sim_rate_ > 0 ? (t_end_ - t) / avg_sim_rate_ : INFINITY;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "t = %.4f / %.4f s (%3.0f %%)  step %ld  %.0f steps/s  elapsed %s  left %s", t,
-                  t_end_, t_end_ > 0 ? 100.0 * t / t_end_ : 100.0, step, rate, clock_text(elapsed).c_str(),
+    std::snprintf(buf, sizeof buf, "%st = %.4f / %.4f s (%3.0f %%)  step %ld  %.0f steps/s  elapsed %s  left %s",
+                  label_.c_str(), t, t_end_, t_end_ > 0 ? 100.0 * t / t_end_ : 100.0, step, rate, clock_text(elapsed).c_str(),
                   clock_text(left).c_str());
     std::cerr << (tty_ ? "\r" : "") << buf << (tty_ ? "   " : "\n") << std::flush;
     printed_ = true;
@@ -69,6 +83,7 @@ class Progress {
   double t_end_;
   bool quiet_;
   bool tty_;
+  std::string label_;
   bool printed_ = false;
   Clock::time_point start_ = Clock::now();
   Clock::time_point last_ = Clock::now();
@@ -345,7 +360,16 @@ void run_scene(Scene& scene, const RunOptions& options) {
   };
   guarded("time loop", true, [&] {
     if (!resume) {
-      model.start();  // settles the water (fluid.settle_time) before the first row
+      {
+        std::optional<Progress> settling;  // made at the settling's first step, which knows its length
+        model.set_start_progress([&](double done, double total, long steps) {
+          if (!settling) settling.emplace(total, options.quiet, 0.0, 0, "settling: ");
+          settling->update(done, steps, done >= total);
+        });
+        model.start();  // settles the water (fluid.settle_time) before the first row
+        model.set_start_progress({});
+      }
+      progress.restart();
       maybe_output(false);
     }
     while (t < t_end - eps && !signals.received()) {

@@ -81,6 +81,10 @@ void CoupledModel::start() {
   set_barriers(structure_ptrs_);  // the settling's last: where they start, at rest
 }
 
+void CoupledModel::set_start_progress(StartProgress progress) {
+  if (fluid_.model) fluid_.model->set_start_progress(std::move(progress));
+}
+
 CoupledModel::~CoupledModel() { release_held(); }
 
 // After the settling, or instead of it (a resumed run), or when the model goes.

@@ -1084,6 +1084,7 @@ void FluidModel::settle() {
     }
     t += dt;
     ++steps;
+    if (start_progress_) start_progress_(std::min(t, params_.settle_time), params_.settle_time, static_cast<long>(steps));
     double e = kinetic_energy();
     if (e < e_prev) {
       for (Vec2& v : vel_) v.setZero();

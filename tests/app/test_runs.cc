@@ -198,6 +198,28 @@ TEST(Runs, SetChangesResolution) {
   EXPECT_NE(r.out.find("40 Q"), std::string::npos) << r.out;
 }
 
+// The water's settling (fluid.settle_time) shows its own progress line
+// before the run's, and the run's clock starts after it: the first line of
+// the run used to take the settling's wall time as that of its first step.
+TEST(Runs, SettlingShowsItsOwnProgress) {
+  const auto dir = scratch("settling_progress");
+  const auto out = dir / "out";
+  const auto r = run_seiche("run " SEICHE_SOURCE_DIR "/configs/hydrostatic.yaml --output '" + out.string() +
+                                "' --set fluid.dx=0.01 --set fluid.settle_time=0.02 --set time.end=0.02",
+                            dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::size_t settled = r.err.find("settling: t = 0.0200 / 0.0200 s (100 %)");
+  ASSERT_NE(settled, std::string::npos) << r.err;
+  const std::size_t run = r.err.find("\nt = 0.0200 / 0.0200 s (100 %)");
+  ASSERT_NE(run, std::string::npos) << r.err;
+  EXPECT_LT(settled, run) << r.err;
+  const auto quiet = run_seiche("run " SEICHE_SOURCE_DIR "/configs/hydrostatic.yaml --output '" + out.string() +
+                                    "' --overwrite --set fluid.dx=0.01 --set fluid.settle_time=0.02 --set time.end=0.02 --quiet",
+                                dir);
+  ASSERT_EQ(quiet.code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("settling"), std::string::npos) << quiet.err;
+}
+
 // A folder that holds a run is not overwritten unless asked (issue 13, item 3:
 // a second run used to truncate the first one's run.h5 before failing).
 TEST(Runs, AFolderThatHoldsARunIsRefusedUnlessOverwrite) {

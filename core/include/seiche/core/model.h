@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cctype>
+#include <functional>
 #include <iosfwd>
 #include <limits>
 #include <string>
@@ -54,6 +55,11 @@ class Model {
   /// Called once by the runner before the first record and step: a model may
   /// bring its initial state to rest here (fluid.settle_time).
   virtual void start() {}
+  /// Where start() reports a preparation that takes time (the water's
+  /// settling): seconds done of the total, and the steps taken. The runner
+  /// shows it as a progress line; a model whose start is quick ignores it.
+  using StartProgress = std::function<void(double done, double total, long steps)>;
+  virtual void set_start_progress(StartProgress progress) { (void)progress; }
   /// Largest time step this model allows at its current state (s); +inf if none.
   virtual double stable_dt() const = 0;
   /// Advance from t to t + dt. Throws RunError (what, where, when) on failure.

@@ -111,6 +111,8 @@ class CoupledModel final : public Model {
   /// water against the structures where they start, or, with
   /// coupling.bend_in, while they bend into it).
   void start() override;
+  /// The water's settling reports there (its own model's start).
+  void set_start_progress(StartProgress progress) override;
   void step(double t, double dt) override;
   void record(TimeSeriesSink& out) const override;
   std::vector<Snapshot> snapshots() const override;
