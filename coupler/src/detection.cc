@@ -9,6 +9,7 @@
 
 #include <omp.h>
 
+#include "seiche/core/shares.h"
 #include "seiche/coupler/geometry.h"
 
 namespace seiche::coupling {
@@ -277,17 +278,17 @@ void ContactDetector::detect(const std::vector<const Structure*>& structures,
     std::vector<std::vector<int>> stamps(structures.size());  // the last particle that listed each edge
     for (std::size_t si = 0; si < structures.size(); ++si) stamps[si].assign(caches[si].edges.size(), -1);
     std::vector<int> candidates;
-    for (int t = omp_get_thread_num(); t < n_shares; t += omp_get_num_threads()) {
+    for_own_shares(omp_get_thread_num(), omp_get_num_threads(), n_shares, [&](int t) {
       const std::size_t share = static_cast<std::size_t>(t);
       DetectionStats stats;  // summed here, stored once: no shared cache line written per test
       try {
-        for (std::size_t i = n * share / n_shares; i < n * (share + 1) / n_shares; ++i)
-          detect_particle(i, stamps, candidates, stats, found[share]);
+        const IndexRange r = share_of(n, t, n_shares);
+        for (std::size_t i = r.begin; i < r.end; ++i) detect_particle(i, stamps, candidates, stats, found[share]);
       } catch (...) {
         errors[share] = std::current_exception();
       }
       counts[share] = stats;
-    }
+    });
   }
   for (std::size_t t = 0; t < found.size(); ++t) {
     if (errors[t]) std::rethrow_exception(errors[t]);

@@ -12,6 +12,7 @@
 
 #include "seiche/core/errors.h"
 #include "seiche/core/geometry.h"
+#include "seiche/core/shares.h"
 #include "tank_images.h"
 
 namespace seiche::fluid {
@@ -343,17 +344,14 @@ void FluidModel::add_entries_and_tank_images(const std::vector<NeighbourSeed>& s
   near_wall_.resize(static_cast<std::size_t>(n_threads_));
   for (std::vector<int>& part : near_wall_) part.clear();
 #pragma omp parallel num_threads(n_threads_)
-  {
-    const int nt = omp_get_num_threads();
-    for (int t = omp_get_thread_num(); t < n_threads_; t += nt) {  // every range, whatever the team's size
-      std::vector<int>& mine = near_wall_[static_cast<std::size_t>(t)];
-      const std::size_t lo = n * t / n_threads_, hi = n * (t + 1) / n_threads_;
-      for (std::size_t i = lo; i < hi; ++i) {
-        const double x = pos_[i].x(), y = pos_[i].y();
-        if (x < sup || x > L - sup || y < sup || y > H - sup) mine.push_back(static_cast<int>(i));
-      }
+  for_own_shares(omp_get_thread_num(), omp_get_num_threads(), n_threads_, [&](int t) {
+    std::vector<int>& mine = near_wall_[static_cast<std::size_t>(t)];
+    const IndexRange r = share_of(n, t, n_threads_);
+    for (std::size_t i = r.begin; i < r.end; ++i) {
+      const double x = pos_[i].x(), y = pos_[i].y();
+      if (x < sup || x > L - sup || y < sup || y > H - sup) mine.push_back(static_cast<int>(i));
     }
-  }
+  });
   for (const std::vector<int>& part : near_wall_)
     for (const int q : part) add_images(static_cast<std::size_t>(q));
   for (std::size_t q = n; q < n + seeds.size(); ++q) add_images(q);
