@@ -362,12 +362,16 @@ void run_scene(Scene& scene, const RunOptions& options) {
     if (!resume) {
       {
         std::optional<Progress> settling;  // made at the settling's first step, which knows its length
+        // The model forgets the callback however start() ends: it refers to `settling`.
+        struct Forget {
+          Model& m;
+          ~Forget() { m.set_start_progress({}); }
+        } forget{model};
         model.set_start_progress([&](double done, double total, long steps) {
           if (!settling) settling.emplace(total, options.quiet, 0.0, 0, "settling: ");
           settling->update(done, steps, done >= total);
         });
         model.start();  // settles the water (fluid.settle_time) before the first row
-        model.set_start_progress({});
       }
       progress.restart();
       maybe_output(false);

@@ -339,8 +339,8 @@ void FluidModel::add_entries_and_tank_images(const std::vector<NeighbourSeed>& s
     }
   };
   // Only the particles within the support of a wall have images: found in
-  // parallel (thread t scans the t-th of n_threads_ equal index ranges), then
-  // imaged in index order, so the entries are in the order of a serial sweep.
+  // parallel (share t is the t-th of n_threads_ equal index ranges, core/shares.h),
+  // then imaged in index order, so the entries are in the order of a serial sweep.
   near_wall_.resize(static_cast<std::size_t>(n_threads_));
   for (std::vector<int>& part : near_wall_) part.clear();
 #pragma omp parallel num_threads(n_threads_)

@@ -198,9 +198,11 @@ TEST(Runs, SetChangesResolution) {
   EXPECT_NE(r.out.find("40 Q"), std::string::npos) << r.out;
 }
 
-// The water's settling (fluid.settle_time) shows its own progress line
-// before the run's, and the run's clock starts after it: the first line of
-// the run used to take the settling's wall time as that of its first step.
+// The water's settling (fluid.settle_time) shows its own progress line,
+// before the run's line, and --quiet silences both. (The run's progress
+// clock restarts after the settling; its first line used to take the
+// settling's wall time as its first step's. Off a terminal the lines come
+// every 10 s, so this short run shows only the final ones.)
 TEST(Runs, SettlingShowsItsOwnProgress) {
   const auto dir = scratch("settling_progress");
   const auto out = dir / "out";

@@ -11,7 +11,8 @@
 
 namespace seiche {
 
-/// The indices [begin, end) of share `share` of `n_shares` over [0, n).
+/// The indices [begin, end) of share `share` of `n_shares` over [0, n);
+/// 0 <= share < n_shares, and n * n_shares fits in a size_t.
 struct IndexRange {
   std::size_t begin = 0, end = 0;
 };

@@ -234,8 +234,8 @@ class FluidModel final : public seiche::Model, public seiche::coupling::Particle
   bool settled_ = false;   // fluid.settle_time: done (or none asked)
   bool settling_ = false;  // within settle(): the body force of t = 0
   std::int64_t n_settle_steps_ = 0;
-  std::function<void(double, double)> settling_step_;
-  StartProgress start_progress_;  // the runner's progress line while settling  // the coupler's part of a settling step (held structures)
+  std::function<void(double, double)> settling_step_;  // the coupler's part of a settling step (held structures)
+  StartProgress start_progress_;  // the runner's progress line while settling
   double step_dt_ = 0.0;
   std::size_t n_excluded_sites_ = 0;
   std::int64_t n_reflections_ = 0;
