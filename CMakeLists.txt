@@ -27,6 +27,22 @@ if(SEICHE_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+# The linker. deal.II's link line names about 250 shared libraries: GNU ld
+# takes about 30 s for each executable that links it, gold under 2 s
+# (docs/performance.md, "The build"). gold ships with Debian's binutils; a
+# toolchain without it keeps its default linker.
+set(SEICHE_LINKER "gold" CACHE STRING
+    "Linker passed as -fuse-ld=<name> when the compiler accepts it (gold, lld, bfd); empty: the compiler's default")
+if(SEICHE_LINKER)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=${SEICHE_LINKER}" SEICHE_LINKER_${SEICHE_LINKER}_WORKS)
+  if(SEICHE_LINKER_${SEICHE_LINKER}_WORKS)
+    add_link_options(-fuse-ld=${SEICHE_LINKER})
+  else()
+    message(STATUS "seiche: -fuse-ld=${SEICHE_LINKER} is not available; the default linker is used")
+  endif()
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

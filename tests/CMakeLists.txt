@@ -26,3 +26,10 @@ if(SEICHE_WITH_DEALII)
     add_subdirectory(paper)
   endif()
 endif()
+
+# The long tests' costs, so that `ctest -j` starts them first on a fresh build
+# (test_costs.cmake). Each directory reads it after its discovered tests.
+get_property(seiche_test_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
+foreach(dir ${seiche_test_dirs})
+  set_property(DIRECTORY ${dir} APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake)
+endforeach()

@@ -1,0 +1,33 @@
+# Read by ctest in each test directory, after the discovered tests.
+# `ctest -j` starts the costliest tests first. A fresh build has no timing
+# history (build/Testing/Temporary/CTestCostData.txt), so without these the
+# longest tests could start last and leave one core idle at the end. The
+# costs are the seconds each took in a full `scripts/test.sh` run on 2 cores
+# (two tests at a time); they order the run and change no result. A name
+# that no longer exists is ignored by ctest.
+set(seiche_test_costs
+  FluidValidation.ResonantSineForcingTenSeconds 152
+  PlateInWater.UndampedWetFreeVibrationGainsNoEnergy 98
+  FluidValidation.KernelCorrectionCarriesTheWeightAndSloshesAtTheLinearFrequency 47
+  PlateInWater.WetPeriodIsLongerThanDry 46
+  FluidValidation.FreeSloshingLowDissipation 43
+  FluidValidation.ShiftingKeepsALowDissipationWaterAtRest 39
+  FluidValidation.FreeSloshingPaperSettings 33
+  PlateInWater.WaterOnRubberStaysStable 30
+  PaperPulseC1Wet.CoarseRunMatchesReferenceAndFullResolutionPeak 29
+  PlateInWater.SoftPlateBendsLikeACantileverUnderTheLevelDifference 26
+  FluidValidation.WendlandKernelKeepsALowDissipationWaterOffPairs 21
+  PlateInWater.StiffPlateKeepsTwoCompartments 20
+  PlateInWater.SubmergedPlateAtRestStaysUpright 19
+  Runs.AKilledRunResumedRepeatsTheUninterruptedRun 13
+  FluidValidation.HydrostaticTank 13
+  FluidValidation.DamBreakLowDissipationRunsThroughWithoutSurfaceTension 13
+  Runs.SigkillLeavesAReadableRun 11)
+list(LENGTH seiche_test_costs n)
+math(EXPR last "${n} - 1")
+foreach(i RANGE 0 ${last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET seiche_test_costs ${i} name)
+  list(GET seiche_test_costs ${j} cost)
+  set_tests_properties(${name} PROPERTIES COST ${cost})
+endforeach()
