@@ -358,6 +358,12 @@ void run_scene(Scene& scene, const RunOptions& options) {
       throw error;
     }
   };
+  // A stop signal while the water settles ends the settling at its next step:
+  // the half-settled water is no state to resume from, so the run then ends
+  // with its scene and no row or checkpoint (`seiche resume` refuses it).
+  struct StopWhileSettling {};  // not a std::exception: `guarded` lets it pass
+  double settled = 0.0, settle_total = 0.0;
+  bool stopped_settling = false;
   guarded("time loop", true, [&] {
     if (!resume) {
       {
@@ -370,9 +376,19 @@ void run_scene(Scene& scene, const RunOptions& options) {
         model.set_start_progress([&](double done, double total, long steps) {
           if (!settling) settling.emplace(total, options.quiet, 0.0, 0, "settling: ");
           settling->update(done, steps, done >= total);
+          if (signals.received() && done < total) {
+            settled = done;
+            settle_total = total;
+            throw StopWhileSettling{};
+          }
         });
-        model.start();  // settles the water (fluid.settle_time) before the first row
+        try {
+          model.start();  // settles the water (fluid.settle_time) before the first row
+        } catch (const StopWhileSettling&) {
+          stopped_settling = true;
+        }
       }
+      if (stopped_settling) return;
       progress.restart();
       maybe_output(false);
     }
@@ -394,6 +410,20 @@ void run_scene(Scene& scene, const RunOptions& options) {
     // stopped and a completed one can be extended (`seiche resume --set time.end=`).
     if (checkpoint_interval > 0.0) save_checkpoint();
   });
+  if (stopped_settling) {
+    const int sig = signals.received();
+    const std::string name = sig == SIGINT ? "SIGINT" : "SIGTERM";
+    std::ostringstream where;
+    where << "while the water settled, at " << settled << " s of fluid.settle_time = " << settle_total
+          << " s, before t = 0";
+    progress.done();
+    guarded("end of run", false, [&] {
+      writer.put_text("status", "interrupted: " + name + " " + where.str());
+      writer.flush();
+    });
+    throw Interrupted(sig, "interrupted by " + name + " " + where.str() + "; " + writer.file_path() +
+                               " holds the scene and no rows, and no checkpoint was written");
+  }
   const int stop_signal = signals.received();  // one arriving after the loop does not relabel a finished run
   progress.update(t, step, true);
   progress.done();

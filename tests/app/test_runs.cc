@@ -388,6 +388,42 @@ TEST(Runs, SigintStopsWith130AndASecondSignalEndsItAtOnce) {
   }
 }
 
+// A stop signal while the water settles (fluid.settle_time, here 100 s) ends
+// the run at the settling's next step: exit 130, status "interrupted ...
+// while the water settled", no row and no checkpoint (the half-settled water
+// is no state to go on from), so `seiche resume` refuses the folder.
+TEST(Runs, SigintWhileTheWaterSettlesStopsWithoutACheckpoint) {
+  const auto dir = scratch("sigint_settling");
+  const auto out = dir / "out";
+  const std::string h5 = (out / "run.h5").string();
+  const pid_t pid = spawn_seiche({"run", SEICHE_SOURCE_DIR "/configs/hydrostatic.yaml", "--output", out.string(), "--set",
+                                  "fluid.dx=0.005", "--set", "fluid.settle_time=100", "--set", "time.end=0.01"},
+                                 dir);
+  ASSERT_GT(pid, 0);
+  ChildGuard guard{pid};
+  for (int i = 0; i < 600 && !std::filesystem::exists(h5); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(std::filesystem::exists(h5)) << slurp(dir / "stderr.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int status = 0;
+  const bool reaped = reap_within(pid, 60.0, status);
+  guard.reaped = true;
+  ASSERT_TRUE(reaped) << "still settling 60 s after the signal";
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string err = slurp(dir / "stderr.txt");
+  EXPECT_NE(err.find("interrupted by SIGINT while the water settled, at "), std::string::npos) << err;
+  EXPECT_NE(err.find("no checkpoint was written"), std::string::npos) << err;
+  const std::string st = read_meta_text(h5, "status");
+  EXPECT_EQ(st.rfind("interrupted: SIGINT while the water settled, at ", 0), 0u) << st;
+  EXPECT_TRUE(read_dataset(h5, "/timeseries/time").empty());
+  EXPECT_FALSE(std::filesystem::exists(out / "checkpoint.h5"));
+  const auto r = run_seiche("resume '" + out.string() + "'", dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("holds no checkpoint"), std::string::npos) << r.err;
+}
+
 // SIGKILL at five moments while a wet run writes rows and snapshots often
 // (issue 13, "a kill test"): each time run.h5 opens with status "running",
 // its series have equal lengths, and every sidecar is whole, lists only what
