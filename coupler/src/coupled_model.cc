@@ -237,8 +237,6 @@ BlockOptions CoupledModel::block_options() const {
   return opts;
 }
 
-double CoupledModel::detector_options_tolerance() const { return DetectionOptions{}.tolerance; }
-
 double CoupledModel::solve_blocks(double t, double dt) {
   const std::vector<double>& masses = fluid_.particles->masses();
   lambda_.assign(contacts_.size(), 0.0);
@@ -362,7 +360,7 @@ void CoupledModel::solve_invader_blocks(double t, double dt) {
   for (int pass = 0;; ++pass) {
     ++report_.contact_passes;
     const double moved = solve_blocks(t, dt);
-    if (pass + 1 >= params_.contact_passes || moved <= detector_options_tolerance()) break;
+    if (pass + 1 >= params_.contact_passes || moved <= detector_.options().tolerance) break;
     StepTiming::time(timing_.detection, [&] { detector_.detect(structure_ptrs_, *fluid_.particles, found_); });
     if (!merge_contacts(found_, fluid_.particles->positions())) break;
   }

@@ -147,7 +147,6 @@ class CoupledModel final : public Model {
   void set_barriers(const std::vector<const Structure*>& structures);
   void settling_step(double t, double dt);
   void release_held();
-  double detector_options_tolerance() const;
   BlockOptions block_options() const;  // the invader blocks' options (coupling.active_set_max_iterations)
   // The phases of step(), in its order.
   void predict(double t, double dt);

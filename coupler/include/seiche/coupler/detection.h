@@ -63,6 +63,7 @@ class ContactDetector {
   void detect(const std::vector<const Structure*>& structures, const ParticleSystem& particles,
               std::vector<Contact>& contacts);
   const DetectionStats& stats() const { return stats_; }
+  const DetectionOptions& options() const { return options_; }
 
  private:
   struct Grid;  // uniform grid of one structure's swept edge boxes
