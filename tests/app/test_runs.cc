@@ -220,6 +220,20 @@ TEST(Runs, SettlingShowsItsOwnProgress) {
                                 dir);
   ASSERT_EQ(quiet.code, 0) << quiet.err;
   EXPECT_EQ(quiet.err.find("settling"), std::string::npos) << quiet.err;
+  // The run's clock starts after the settling: a settling of some seconds
+  // (about 4 000 steps) and a run of 77 steps, whose line says 0 s elapsed.
+  const auto slow = run_seiche("run " SEICHE_SOURCE_DIR "/configs/hydrostatic.yaml --output '" + out.string() +
+                                   "' --overwrite --set fluid.dx=0.005 --set fluid.settle_time=2.0 --set time.end=0.01",
+                               dir);
+  ASSERT_EQ(slow.code, 0) << slow.err;
+  const std::size_t line = slow.err.find("\nt = 0.0100 / 0.0100 s (100 %)");
+  ASSERT_NE(line, std::string::npos) << slow.err;
+  const std::size_t settle_end = slow.err.find("settling: t = 2.0000 / 2.0000 s (100 %)");
+  ASSERT_NE(settle_end, std::string::npos) << slow.err;
+  const std::string settle_line = slow.err.substr(settle_end, slow.err.find('\n', settle_end) - settle_end);
+  EXPECT_EQ(settle_line.find("elapsed 00:00:00"), std::string::npos) << "the settling took under a second: " << settle_line;
+  const std::string run_line = slow.err.substr(line + 1, slow.err.find('\n', line + 1) - line - 1);
+  EXPECT_NE(run_line.find("elapsed 00:00:00"), std::string::npos) << run_line;
 }
 
 // A folder that holds a run is not overwritten unless asked (issue 13, item 3:
