@@ -4,7 +4,9 @@
 # longest tests could start last and leave one core idle at the end. The
 # costs are the seconds each took in a full `scripts/test.sh` run on 2 cores
 # (two tests at a time); they order the run and change no result. A name
-# that no longer exists is ignored by ctest.
+# that no longer exists is ignored by ctest. ctest keeps weighing these
+# fixed costs into its own timing history, so refresh them by hand when a
+# test's time changes much (build/Testing/Temporary/CTestCostData.txt).
 set(seiche_test_costs
   FluidValidation.ResonantSineForcingTenSeconds 152
   PlateInWater.UndampedWetFreeVibrationGainsNoEnergy 98

@@ -232,6 +232,10 @@ void run_scene(Scene& scene, const RunOptions& options) {
   bool fixed = false;
   double dt = initial_dt(scene, fixed);
   const StateArchive* resume = options.resume;
+  // Stop signals are noted from before run.h5 exists: one that comes while
+  // it is made is acted on at the settling's first step, or before the
+  // run's first step.
+  const StopSignals signals;
   const OutputFolder folder(options.output_dir, resume ? OutputFolder::Mode::resume
                                                        : options.overwrite ? OutputFolder::Mode::overwrite
                                                                            : OutputFolder::Mode::fresh);
@@ -267,7 +271,6 @@ void run_scene(Scene& scene, const RunOptions& options) {
   }
   RunWriter writer = resume ? RunWriter(options.output_dir, scene.output.flush_interval_s, *resume)
                             : RunWriter(options.output_dir, scene.root.resolved_yaml(), scene.output.flush_interval_s);
-  const StopSignals signals;
   if (!dealii_version().empty()) writer.put_text("dealii_version", dealii_version());
   writer.put_text("scene_kind", scene.kind);
   if (resume) {
@@ -361,7 +364,7 @@ void run_scene(Scene& scene, const RunOptions& options) {
   // A stop signal while the water settles ends the settling at its next step:
   // the half-settled water is no state to resume from, so the run then ends
   // with its scene and no row or checkpoint (`seiche resume` refuses it).
-  struct StopWhileSettling {};  // not a std::exception: `guarded` lets it pass
+  struct StopWhileSettling {};  // thrown by the settling's progress callback, caught round model.start()
   double settled = 0.0, settle_total = 0.0;
   bool stopped_settling = false;
   guarded("time loop", true, [&] {
@@ -375,8 +378,9 @@ void run_scene(Scene& scene, const RunOptions& options) {
         } forget{model};
         model.set_start_progress([&](double done, double total, long steps) {
           if (!settling) settling.emplace(total, options.quiet, 0.0, 0, "settling: ");
-          settling->update(done, steps, done >= total);
-          if (signals.received() && done < total) {
+          const bool stop = signals.received() && done < total;
+          settling->update(done, steps, done >= total || stop);
+          if (stop) {
             settled = done;
             settle_total = total;
             throw StopWhileSettling{};

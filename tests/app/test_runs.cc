@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -220,20 +221,28 @@ TEST(Runs, SettlingShowsItsOwnProgress) {
                                 dir);
   ASSERT_EQ(quiet.code, 0) << quiet.err;
   EXPECT_EQ(quiet.err.find("settling"), std::string::npos) << quiet.err;
-  // The run's clock starts after the settling: a settling of some seconds
-  // (about 4 000 steps) and a run of 77 steps, whose line says 0 s elapsed.
+  // The run's clock starts after the settling: 2 s of settling (thousands of
+  // steps, seconds of wall time) and a run of 0.01 s (77 steps), whose line
+  // says less time elapsed than the settling's (without the restart it
+  // would say at least as much).
   const auto slow = run_seiche("run " SEICHE_SOURCE_DIR "/configs/hydrostatic.yaml --output '" + out.string() +
                                    "' --overwrite --set fluid.dx=0.005 --set fluid.settle_time=2.0 --set time.end=0.01",
                                dir);
   ASSERT_EQ(slow.code, 0) << slow.err;
-  const std::size_t line = slow.err.find("\nt = 0.0100 / 0.0100 s (100 %)");
-  ASSERT_NE(line, std::string::npos) << slow.err;
-  const std::size_t settle_end = slow.err.find("settling: t = 2.0000 / 2.0000 s (100 %)");
-  ASSERT_NE(settle_end, std::string::npos) << slow.err;
-  const std::string settle_line = slow.err.substr(settle_end, slow.err.find('\n', settle_end) - settle_end);
-  EXPECT_EQ(settle_line.find("elapsed 00:00:00"), std::string::npos) << "the settling took under a second: " << settle_line;
-  const std::string run_line = slow.err.substr(line + 1, slow.err.find('\n', line + 1) - line - 1);
-  EXPECT_NE(run_line.find("elapsed 00:00:00"), std::string::npos) << run_line;
+  const auto elapsed_s = [&](const std::string& start) {  // seconds of the line's "elapsed HH:MM:SS", or -1
+    const std::size_t at = slow.err.find(start);
+    if (at == std::string::npos) return -1;
+    const std::size_t e = slow.err.find("elapsed ", at);
+    if (e == std::string::npos || e > slow.err.find('\n', at + 1)) return -1;
+    int hh = 0, mm = 0, ss = 0;
+    if (std::sscanf(slow.err.c_str() + e, "elapsed %d:%d:%d", &hh, &mm, &ss) != 3) return -1;
+    return 3600 * hh + 60 * mm + ss;
+  };
+  const int settling_s = elapsed_s("settling: t = 2.0000 / 2.0000 s (100 %)");
+  const int run_s = elapsed_s("\nt = 0.0100 / 0.0100 s (100 %)");
+  ASSERT_GE(settling_s, 1) << "the settling took under a second:\n" << slow.err;
+  ASSERT_GE(run_s, 0) << slow.err;
+  EXPECT_LT(run_s, settling_s) << slow.err;
 }
 
 // A folder that holds a run is not overwritten unless asked (issue 13, item 3:
