@@ -364,9 +364,10 @@ void run_scene(Scene& scene, const RunOptions& options) {
   // A stop signal while the water settles ends the settling at its next step:
   // the half-settled water is no state to resume from, so the run then ends
   // with its scene and no row or checkpoint (`seiche resume` refuses it).
-  struct StopWhileSettling {};  // thrown by the settling's progress callback, caught round model.start()
-  double settled = 0.0, settle_total = 0.0;
-  bool stopped_settling = false;
+  struct StopWhileSettling {  // thrown by the settling's progress callback, caught round model.start()
+    double done, total;           // s of fluid.settle_time
+  };
+  std::optional<StopWhileSettling> stopped_settling;
   guarded("time loop", true, [&] {
     if (!resume) {
       {
@@ -380,16 +381,12 @@ void run_scene(Scene& scene, const RunOptions& options) {
           if (!settling) settling.emplace(total, options.quiet, 0.0, 0, "settling: ");
           const bool stop = signals.received() && done < total;
           settling->update(done, steps, done >= total || stop);
-          if (stop) {
-            settled = done;
-            settle_total = total;
-            throw StopWhileSettling{};
-          }
+          if (stop) throw StopWhileSettling{done, total};
         });
         try {
           model.start();  // settles the water (fluid.settle_time) before the first row
-        } catch (const StopWhileSettling&) {
-          stopped_settling = true;
+        } catch (const StopWhileSettling& s) {
+          stopped_settling = s;
         }
       }
       if (stopped_settling) return;
@@ -414,19 +411,21 @@ void run_scene(Scene& scene, const RunOptions& options) {
     // stopped and a completed one can be extended (`seiche resume --set time.end=`).
     if (checkpoint_interval > 0.0) save_checkpoint();
   });
-  if (stopped_settling) {
-    const int sig = signals.received();
+  // A stopped run: its status says where, and main exits with 128 + signal.
+  const auto end_interrupted = [&](int sig, const std::string& where, const std::string& held) {
     const std::string name = sig == SIGINT ? "SIGINT" : "SIGTERM";
-    std::ostringstream where;
-    where << "while the water settled, at " << settled << " s of fluid.settle_time = " << settle_total
-          << " s, before t = 0";
-    progress.done();
     guarded("end of run", false, [&] {
-      writer.put_text("status", "interrupted: " + name + " " + where.str());
+      writer.put_text("status", "interrupted: " + name + " " + where);
       writer.flush();
     });
-    throw Interrupted(sig, "interrupted by " + name + " " + where.str() + "; " + writer.file_path() +
-                               " holds the scene and no rows, and no checkpoint was written");
+    throw Interrupted(sig, "interrupted by " + name + " " + where + "; " + writer.file_path() + held);
+  };
+  if (stopped_settling) {
+    std::ostringstream where;
+    where << "while the water settled, at " << stopped_settling->done
+          << " s of fluid.settle_time = " << stopped_settling->total << " s, before t = 0";
+    progress.done();
+    end_interrupted(signals.received(), where.str(), " holds the scene and no rows, and no checkpoint was written");
   }
   const int stop_signal = signals.received();  // one arriving after the loop does not relabel a finished run
   progress.update(t, step, true);
@@ -443,15 +442,9 @@ void run_scene(Scene& scene, const RunOptions& options) {
     model.finish(meta, writer.times(), writer.series());
   });
   if (const int sig = stop_signal) {
-    const std::string name = sig == SIGINT ? "SIGINT" : "SIGTERM";
     std::ostringstream where;
     where << "at t = " << t << " s of " << t_end << " s, step " << step;
-    guarded("end of run", false, [&] {
-      writer.put_text("status", "interrupted: " + name + " " + where.str());
-      writer.flush();
-    });
-    throw Interrupted(sig, "interrupted by " + name + " " + where.str() + "; " + writer.file_path() +
-                               " holds the run until then");
+    end_interrupted(sig, where.str(), " holds the run until then");
   }
   guarded("end of run", false, [&] {
     writer.put_text("status", "completed");
