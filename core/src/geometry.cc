@@ -19,18 +19,8 @@ double polygon_signed_area(const std::vector<Vec2>& v) {
 
 bool point_in_boundary(const Vec2& p, const std::vector<Vec2>& points,
                        const std::vector<std::pair<int, int>>& edges) {
-  // Winding number (Sunday's crossing rule with orientation).
   int winding = 0;
-  for (const auto& [ia, ib] : edges) {
-    const Vec2& a = points[ia];
-    const Vec2& b = points[ib];
-    const double side = cross(b - a, p - a);
-    if (a.y() <= p.y()) {
-      if (b.y() > p.y() && side > 0.0) ++winding;
-    } else {
-      if (b.y() <= p.y() && side < 0.0) --winding;
-    }
-  }
+  for (const auto& [ia, ib] : edges) winding += winding_crossing(p, points[ia], points[ib]);
   return winding != 0;
 }
 

@@ -208,6 +208,29 @@ struct ContactDetector::Grid {
         for (int i = i0; i <= i1; ++i) ids[fill[static_cast<std::size_t>(j) * nx + i]++] = static_cast<int>(e);
     }
   }
+
+  // Whether p lies inside the trial boundary: the winding number of
+  // point_in_boundary over the edges listed in p's row from p's cell to the
+  // right. An edge that crosses the ray from p towards +x meets it at a point
+  // of its box, in that row and at a column not left of p's, so it is listed
+  // there; every other edge gives 0. `stamps` (per edge, the last p that
+  // counted it) keeps an edge listed in several cells from counting twice.
+  bool inside(const Vec2& p, const StructureCache& sc, std::vector<int>& stamps, int stamp) const {
+    int i0, i1, j0, j1;
+    Box at;
+    at.add(p);
+    cell_range(at, i0, i1, j0, j1);
+    int winding = 0;
+    const std::size_t row = static_cast<std::size_t>(j0) * nx;
+    for (int ci = i0; ci < nx; ++ci)
+      for (int q = start[row + ci]; q < start[row + ci + 1]; ++q) {
+        const int e = ids[q];
+        if (stamps[e] == stamp) continue;
+        stamps[e] = stamp;
+        winding += winding_crossing(p, sc.x_new[sc.edges[e].first], sc.x_new[sc.edges[e].second]);
+      }
+    return winding != 0;
+  }
 };
 
 void ContactDetector::detect(const std::vector<const Structure*>& structures,
@@ -225,7 +248,8 @@ void ContactDetector::detect(const std::vector<const Structure*>& structures,
   const auto& x1 = particles.positions();
   // One particle's contact, if any, into `out`; `stamps` and `candidates`
   // are its share's buffers.
-  auto detect_particle = [&](std::size_t i, std::vector<std::vector<int>>& stamps, std::vector<int>& candidates,
+  auto detect_particle = [&](std::size_t i, std::vector<std::vector<int>>& stamps,
+                             std::vector<std::vector<int>>& inside_stamps, std::vector<int>& candidates,
                              DetectionStats& stats, std::vector<Contact>& out) {
     Box path;
     path.add(x0[i]);
@@ -259,7 +283,7 @@ void ContactDetector::detect(const std::vector<const Structure*>& structures,
     Contact c;
     auto inside = [&](std::size_t si) {
       const StructureCache& sc = caches[si];
-      return sc.trial.contains(x1[i]) && point_in_boundary(x1[i], sc.x_new, sc.edges);
+      return sc.trial.contains(x1[i]) && grids[si].inside(x1[i], sc, inside_stamps[si], static_cast<int>(i));
     };
     if (choose_contact(i, x1[i], caches, best, inside, c)) out.push_back(c);
   };
@@ -277,13 +301,14 @@ void ContactDetector::detect(const std::vector<const Structure*>& structures,
   {
     std::vector<std::vector<int>> stamps(structures.size());  // the last particle that listed each edge
     for (std::size_t si = 0; si < structures.size(); ++si) stamps[si].assign(caches[si].edges.size(), -1);
+    std::vector<std::vector<int>> inside_stamps(stamps);  // the same for the inside test
     std::vector<int> candidates;
     for_own_shares(omp_get_thread_num(), omp_get_num_threads(), n_shares, [&](int t) {
       const std::size_t share = static_cast<std::size_t>(t);
       DetectionStats stats;  // summed here, stored once: no shared cache line written per test
       try {
         const IndexRange r = share_of(n, t, n_shares);
-        for (std::size_t i = r.begin; i < r.end; ++i) detect_particle(i, stamps, candidates, stats, found[share]);
+        for (std::size_t i = r.begin; i < r.end; ++i) detect_particle(i, stamps, inside_stamps, candidates, stats, found[share]);
       } catch (...) {
         errors[share] = std::current_exception();
       }

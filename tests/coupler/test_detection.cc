@@ -79,6 +79,37 @@ TEST(Detection, GridEqualsBruteForceOnRandomData) {
   EXPECT_EQ(detector.stats().n_pair_tests, serial.n_pair_tests);
 }
 
+TEST(Detection, InsideTestOnTheGridEqualsTheWindingNumber) {
+  // Particles that do not move (no crossing: only the inside test can find
+  // them), on the bent plate's nodes' own heights, where the winding rule's
+  // half-open ends decide, and on a lattice across the plate and a
+  // non-convex notch; the grid's row test against every edge's.
+  ScriptedStructure plate(rectangle_outline(Vec2(0.1, 0.0), Vec2(0.003, 0.1), 2, 40));
+  for (std::size_t k = 0; k < plate.x_new.size(); ++k) {
+    const double y = plate.x_old[k].y();
+    plate.x_old[k].x() += 0.004 * (y / 0.1) * (y / 0.1);
+    plate.x_new[k].x() += 0.006 * (y / 0.1) * (y / 0.1);
+  }
+  ScriptedStructure notch({{0.15, 0.0}, {0.19, 0.0}, {0.19, 0.04}, {0.17, 0.01}, {0.15, 0.04}});
+  ScriptedParticles ps;
+  for (const Vec2& node : plate.x_new)
+    for (double dx : {-0.0031, -0.0015, -1e-4, 0.0, 1e-4, 0.0015, 0.0031}) ps.add(node + Vec2(dx, 0.0), Vec2::Zero(), 1e-3);
+  for (int i = 0; i <= 60; ++i)
+    for (int j = 0; j <= 60; ++j) ps.add(Vec2(0.095 + 0.1 * i / 60.0, -0.001 + 0.105 * j / 60.0), Vec2::Zero(), 1e-3);
+  ps.x_old = ps.x;
+  const std::vector<const Structure*> structures{&plate, &notch};
+  ContactDetector detector;
+  std::vector<Contact> fast;
+  detector.detect(structures, ps, fast);
+  const auto slow = detect_brute_force(structures, ps);
+  ASSERT_EQ(fast.size(), slow.size());
+  for (std::size_t k = 0; k < fast.size(); ++k) EXPECT_TRUE(fast[k] == slow[k]) << "contact " << k;
+  int on_plate = 0, in_notch = 0;
+  for (const Contact& c : fast) (c.structure == 0 ? on_plate : in_notch)++;
+  EXPECT_GT(on_plate, 100);
+  EXPECT_GT(in_notch, 100);
+}
+
 TEST(Detection, FarParticlesCostNothing) {
   RigidWall wall("plate", RigidWall::rectangle(Vec2(0.1, 0.0), Vec2(0.003, 0.1)));
   wall.solve_step(0.0, 1e-4, {});

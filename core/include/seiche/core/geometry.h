@@ -72,9 +72,20 @@ double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 /// Signed area of a closed polygon (m^2), > 0 for counter-clockwise vertices.
 double polygon_signed_area(const std::vector<Vec2>& vertices);
 
+/// Edge a -> b's part of the winding number about p: +1 if it crosses the
+/// ray from p towards +x upwards, -1 downwards, else 0 (Sunday's rule: an
+/// edge counts where a.y <= p.y < b.y or b.y <= p.y < a.y, and only one
+/// crossing at x > p.x). An edge that does not meet that ray gives 0.
+inline int winding_crossing(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const double side = cross(b - a, p - a);
+  if (a.y() <= p.y()) return b.y() > p.y() && side > 0.0 ? 1 : 0;
+  return b.y() <= p.y() && side < 0.0 ? -1 : 0;
+}
+
 /// Point in a closed boundary given as edges between points (indices into
-/// `points`), by the winding number, so several loops and non-convex
-/// outlines work. Points on the boundary may come out either way.
+/// `points`), by the winding number (the sum of winding_crossing), so several
+/// loops and non-convex outlines work. Points on the boundary may come out
+/// either way.
 bool point_in_boundary(const Vec2& p, const std::vector<Vec2>& points,
                        const std::vector<std::pair<int, int>>& edges);
 
