@@ -173,12 +173,16 @@ struct ContactDetector::Grid {
   std::vector<int> start;  // CSR: edges of cell k are ids[start[k] .. start[k+1])
   std::vector<int> ids;
 
-  void cell_range(const Box& b, int& i0, int& i1, int& j0, int& j1) const {
+  // The cell holding point p, clamped to the grid.
+  void cell_of(const Vec2& p, int& i, int& j) const {
     auto clampi = [](double v, int n) { return std::clamp(static_cast<int>(std::floor(v)), 0, n - 1); };
-    i0 = clampi((b.lo.x() - origin.x()) / cell, nx);
-    i1 = clampi((b.hi.x() - origin.x()) / cell, nx);
-    j0 = clampi((b.lo.y() - origin.y()) / cell, ny);
-    j1 = clampi((b.hi.y() - origin.y()) / cell, ny);
+    i = clampi((p.x() - origin.x()) / cell, nx);
+    j = clampi((p.y() - origin.y()) / cell, ny);
+  }
+
+  void cell_range(const Box& b, int& i0, int& i1, int& j0, int& j1) const {
+    cell_of(b.lo, i0, j0);
+    cell_of(b.hi, i1, j1);
   }
 
   void build(const StructureCache& sc, double tol) {
@@ -216,10 +220,8 @@ struct ContactDetector::Grid {
   // there; every other edge gives 0. `stamps` (per edge, the last p that
   // counted it) keeps an edge listed in several cells from counting twice.
   bool inside(const Vec2& p, const StructureCache& sc, std::vector<int>& stamps, int stamp) const {
-    int i0, i1, j0, j1;
-    Box at;
-    at.add(p);
-    cell_range(at, i0, i1, j0, j1);
+    int i0, j0;
+    cell_of(p, i0, j0);
     int winding = 0;
     const std::size_t row = static_cast<std::size_t>(j0) * nx;
     for (int ci = i0; ci < nx; ++ci)

@@ -23,19 +23,26 @@ ScriptedParticles one_particle(const Vec2& from, const Vec2& to) {
   return ps;
 }
 
+// A vertical 3 mm x 100 mm plate standing at x = 0.1, bent over the step:
+// its tip moves from `tip_old` to `tip_new` along x, parabolically in height.
+ScriptedStructure bending_plate(double tip_old, double tip_new) {
+  ScriptedStructure plate(rectangle_outline(Vec2(0.1, 0.0), Vec2(0.003, 0.1), 2, 40));
+  for (std::size_t k = 0; k < plate.x_new.size(); ++k) {
+    const double y = plate.x_old[k].y();
+    plate.x_old[k].x() += tip_old * (y / 0.1) * (y / 0.1);
+    plate.x_new[k].x() += tip_new * (y / 0.1) * (y / 0.1);
+  }
+  return plate;
+}
+
 }  // namespace
 
 TEST(Detection, GridEqualsBruteForceOnRandomData) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  // A vertical 3 mm x 100 mm plate standing at x = 0.1, bending over the step
-  // (tip moves up to 2 mm), and a rigid wedge moving through the scene.
-  ScriptedStructure plate(rectangle_outline(Vec2(0.1, 0.0), Vec2(0.003, 0.1), 2, 40));
-  for (std::size_t k = 0; k < plate.x_new.size(); ++k) {
-    const double y = plate.x_old[k].y();
-    plate.x_old[k].x() += 0.001 * (y / 0.1) * (y / 0.1);
-    plate.x_new[k].x() += 0.003 * (y / 0.1) * (y / 0.1);
-  }
+  // The plate bending over the step (tip moves by 2 mm), and a rigid wedge
+  // moving through the scene.
+  ScriptedStructure plate = bending_plate(0.001, 0.003);
   ScriptedStructure wedge({{0.15, 0.02}, {0.2, 0.02}, {0.17, 0.06}});
   wedge.label = "wedge";
   for (auto& x : wedge.x_new) x += Vec2(0.001, -0.0015);
@@ -84,12 +91,7 @@ TEST(Detection, InsideTestOnTheGridEqualsTheWindingNumber) {
   // them), on the bent plate's nodes' own heights, where the winding rule's
   // half-open ends decide, and on a lattice across the plate and a
   // non-convex notch; the grid's row test against every edge's.
-  ScriptedStructure plate(rectangle_outline(Vec2(0.1, 0.0), Vec2(0.003, 0.1), 2, 40));
-  for (std::size_t k = 0; k < plate.x_new.size(); ++k) {
-    const double y = plate.x_old[k].y();
-    plate.x_old[k].x() += 0.004 * (y / 0.1) * (y / 0.1);
-    plate.x_new[k].x() += 0.006 * (y / 0.1) * (y / 0.1);
-  }
+  ScriptedStructure plate = bending_plate(0.004, 0.006);
   ScriptedStructure notch({{0.15, 0.0}, {0.19, 0.0}, {0.19, 0.04}, {0.17, 0.01}, {0.15, 0.04}});
   ScriptedParticles ps;
   for (const Vec2& node : plate.x_new)
