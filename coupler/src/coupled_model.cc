@@ -495,21 +495,41 @@ void CoupledModel::record(TimeSeriesSink& out) const {
   if (params_.energy_budget) energy_.record(out, kinetic_energy_fluid());
 }
 
+namespace {
+
+// Nodal loads summed per node of a structure with n nodes, as a point field (N/m).
+Field nodal_field(const std::string& name, const std::vector<NodalLoad>& loads, std::size_t n) {
+  Field f{name, "N/m", 2, std::vector<double>(2 * n, 0.0)};
+  for (const NodalLoad& l : loads) {
+    f.data[2 * static_cast<std::size_t>(l.node)] += l.force.x();
+    f.data[2 * static_cast<std::size_t>(l.node) + 1] += l.force.y();
+  }
+  return f;
+}
+
+}  // namespace
+
 std::vector<Snapshot> CoupledModel::snapshots() const {
   std::vector<Snapshot> out;
   if (fluid_.model) out = fluid_.model->snapshots();
-  for (const auto& p : structures_) {
+  for (std::size_t k = 0; k < structures_.size(); ++k) {
+    const auto& p = structures_[k];
     if (p.model) {
       auto s = p.model->snapshots();
       out.insert(out.end(), s.begin(), s.end());
     } else if (p.structure->n_boundary_nodes() > 0) {
       // A bare structure (rigid wall): its boundary nodes as points.
+      // With the water's and the contacts' forces lumped at each node (the
+      // step's accepted loads, as pressure_force_* and contact_force_* sum them).
+      const std::size_t n = p.structure->n_boundary_nodes();
       Snapshot snap;
       snap.name = "wall_" + p.structure->name();
-      for (std::size_t k = 0; k < p.structure->n_boundary_nodes(); ++k) {
-        const Vec2 x = p.structure->position(static_cast<int>(k));
+      for (std::size_t a = 0; a < n; ++a) {
+        const Vec2 x = p.structure->position(static_cast<int>(a));
         snap.points.push_back({x.x(), x.y()});
       }
+      snap.point_fields.push_back(nodal_field("pressure_load", pressure_loads_[k], n));
+      snap.point_fields.push_back(nodal_field("contact_load", loads_[k], n));
       out.push_back(std::move(snap));
     }
   }

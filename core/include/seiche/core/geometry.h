@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -27,7 +28,12 @@ inline bool segments_intersect(double px, double py, double qx, double qy, const
   const double d3 = fx * (a.y() - py) - fy * (a.x() - px);
   const double d4 = fx * (b.y() - py) - fy * (b.x() - px);
   if ((d3 > 0.0 && d4 > 0.0) || (d3 < 0.0 && d4 < 0.0)) return false;
-  if (d1 == 0.0 && d2 == 0.0) {  // collinear: overlap of the projections
+  // Collinear, or so nearly that the signs above are rounding (|d| within
+  // 1e-12 of |ab| times p's and q's distances from a: two edges of one
+  // straight face given as several segments): overlap of the projections.
+  const double near = 1e-12 * (std::abs(ex) + std::abs(ey)) *
+                      (std::abs(px - a.x()) + std::abs(py - a.y()) + std::abs(qx - a.x()) + std::abs(qy - a.y()));
+  if (std::abs(d1) <= near && std::abs(d2) <= near) {
     const double len2 = ex * ex + ey * ey;
     if (len2 == 0.0) {  // [a, b] is a point, on the line of p -> q: is it on [p, q]?
       const double f2 = fx * fx + fy * fy;
