@@ -517,13 +517,14 @@ std::vector<Snapshot> CoupledModel::snapshots() const {
     if (p.model) {
       auto s = p.model->snapshots();
       out.insert(out.end(), s.begin(), s.end());
-    } else if (p.structure->n_boundary_nodes() > 0) {
-      // A bare structure (rigid wall): its boundary nodes as points.
-      // With the water's and the contacts' forces lumped at each node (the
-      // step's accepted loads, as pressure_force_* and contact_force_* sum them).
+    }
+    if (p.structure->n_boundary_nodes() > 0) {
+      // The outline's nodes as points (a rigid wall's only picture), with
+      // the water's and the contacts' forces lumped at each node (the step's
+      // accepted loads, as pressure_force_* and contact_force_* sum them).
       const std::size_t n = p.structure->n_boundary_nodes();
       Snapshot snap;
-      snap.name = "wall_" + p.structure->name();
+      snap.name = (p.model ? "outline_" : "wall_") + p.structure->name();
       for (std::size_t a = 0; a < n; ++a) {
         const Vec2 x = p.structure->position(static_cast<int>(a));
         snap.points.push_back({x.x(), x.y()});

@@ -4,7 +4,8 @@ python3-meshio. Exit 0 and one line per check; exit 1 with the first problem.
 
     /usr/bin/python3 tests/app/run_folder_check.py sidecars RUN_DIR
         every XDMF sidecar, read with meshio, gives exactly run.h5's points,
-        cells and arrays at every snapshot
+        cells and arrays at every snapshot; a structure outline's nodal loads
+        sum to its force series
     /usr/bin/python3 tests/app/run_folder_check.py killed RUN_DIR
         a run killed (SIGKILL) while it wrote: run.h5 opens, /meta/status is
         still `running`, every series has as many rows as /timeseries/time
@@ -72,6 +73,35 @@ def check_sidecars(run):
                         n_arrays += 1
             print(f"{name}.xdmf: {reader.num_steps} steps, {len(points)} points, {len(blocks[0].data)} {kind} cells, "
                   f"{n_arrays} arrays equal to run.h5")
+            if "pressure_load" in g0:
+                check_outline_loads(h5, name, groups)
+
+
+def check_outline_loads(h5, name, groups):
+    """A structure outline's nodal loads sum to its pressure_force_* and
+    contact_force_* rows at the snapshots' times (where a row was written)."""
+    structures = [n for n in h5["fields"] if "pressure_load" in next(iter(h5["fields/" + n].values()))]
+    if len(structures) != 1:  # which is the first (no suffix) is not stored
+        print(f"{name}: the nodal loads not checked ({len(structures)} structures)")
+        return
+    suffix = ""
+    times = h5["timeseries/time"][()]
+    n_checked = 0
+    for key in groups:
+        g = h5[f"fields/{name}/{key}"]
+        rows = np.nonzero(np.abs(times - g.attrs["time"]) <= 1e-12 * max(1.0, abs(g.attrs["time"])))[0]
+        if len(rows) == 0:
+            continue
+        for field, series in (("pressure_load", "pressure_force"), ("contact_load", "contact_force")):
+            total = g[field][()].sum(axis=0)
+            for c, axis in enumerate("xy"):
+                row = h5[f"timeseries/{series}_{axis}{suffix}"][rows[0]]
+                if abs(total[c] - row) > 1e-9 * max(1.0, abs(row)):
+                    fail(f"{name}/{key}: '{field}' sums to {total[c]} in {axis}, {series}_{axis}{suffix} is {row}")
+        n_checked += 1
+    if n_checked == 0:
+        fail(f"{name}: no snapshot at the time of a time-series row")
+    print(f"{name}: the nodal loads sum to the force series at {n_checked} snapshots")
 
 
 def check_killed(run):

@@ -58,9 +58,10 @@ TEST(Runs, DryVibrationWritesTipHistoryAndSnapshots) {
   EXPECT_NE(xdmf.find("run.h5:/fields/plate/000001"), std::string::npos) << xdmf;
 }
 
-// Both sidecars of a wet run open in meshio (Debian's python3-meshio, the
+// The sidecars of a wet run open in meshio (Debian's python3-meshio, the
 // reader ParaView users script with) and give exactly run.h5's points, cells
-// and arrays: the particles as vertex cells, the plate's stress as a tensor.
+// and arrays: the particles as vertex cells, the plate's stress as a tensor,
+// the plate's outline with the nodal loads that sum to its force series.
 TEST(Runs, XdmfSidecarsReadWithMeshio) {
   const auto dir = scratch("meshio");
   const auto out = dir / "out";
@@ -80,6 +81,9 @@ TEST(Runs, XdmfSidecarsReadWithMeshio) {
   std::printf("%s", said.c_str());
   EXPECT_NE(said.find("particles.xdmf: 3 steps"), std::string::npos) << said;
   EXPECT_NE(said.find("plate.xdmf: 3 steps"), std::string::npos) << said;
+  EXPECT_NE(said.find("outline_plate.xdmf: 3 steps"), std::string::npos) << said;
+  EXPECT_NE(said.find("outline_plate: the nodal loads sum to the force series at "), std::string::npos)
+      << said;
 }
 
 // `seiche export` (issue 14): the time series on a uniform grid as CSV, and
