@@ -5,25 +5,26 @@
 # costs are the seconds each took in a full `scripts/test.sh` run on 2 cores
 # (two tests at a time); they order the run and change no result. A name
 # that no longer exists is ignored by ctest. ctest keeps weighing these
-# fixed costs into its own timing history, so refresh them by hand when a
-# test's time changes much (build/Testing/Temporary/CTestCostData.txt).
+# fixed costs into its own timing history, so refresh them when a test's
+# time changes much: scripts/refresh_test_costs.py rewrites the list from a
+# full run's `ctest -j 2` output.
 set(seiche_test_costs
-  FluidValidation.ResonantSineForcingTenSeconds 152
+  FluidValidation.ResonantSineForcingTenSeconds 151
   PlateInWater.UndampedWetFreeVibrationGainsNoEnergy 98
   FluidValidation.KernelCorrectionCarriesTheWeightAndSloshesAtTheLinearFrequency 47
   PlateInWater.WetPeriodIsLongerThanDry 46
   FluidValidation.FreeSloshingLowDissipation 43
   FluidValidation.ShiftingKeepsALowDissipationWaterAtRest 39
-  FluidValidation.FreeSloshingPaperSettings 33
-  PlateInWater.WaterOnRubberStaysStable 30
+  FluidValidation.FreeSloshingPaperSettings 34
+  PlateInWater.WaterOnRubberStaysStable 29
   PaperPulseC1Wet.CoarseRunMatchesReferenceAndFullResolutionPeak 29
-  PlateInWater.SoftPlateBendsLikeACantileverUnderTheLevelDifference 26
-  FluidValidation.WendlandKernelKeepsALowDissipationWaterOffPairs 21
+  PlateInWater.SoftPlateBendsLikeACantileverUnderTheLevelDifference 27
+  FluidValidation.WendlandKernelKeepsALowDissipationWaterOffPairs 22
   PlateInWater.StiffPlateKeepsTwoCompartments 20
   PlateInWater.SubmergedPlateAtRestStaysUpright 19
-  Runs.AKilledRunResumedRepeatsTheUninterruptedRun 13
-  FluidValidation.HydrostaticTank 13
+  FluidValidation.HydrostaticTank 14
   FluidValidation.DamBreakLowDissipationRunsThroughWithoutSurfaceTension 13
+  Runs.AKilledRunResumedRepeatsTheUninterruptedRun 12
   Runs.SigkillLeavesAReadableRun 11)
 list(LENGTH seiche_test_costs n)
 math(EXPR last "${n} - 1")
