@@ -33,6 +33,9 @@ def main():
                 times[m.group(1)] = float(m.group(2))
     if not times:
         sys.exit(f"{a.log}: no passed test found (the output of `ctest -j 2` is expected)")
+    failed = re.findall(r"Test\s+#\d+:\s+(\S+).*\*\*\*(?:Failed|Timeout)", open(a.log).read())
+    if failed:
+        sys.exit(f"{a.log}: {len(failed)} tests did not pass ({failed[0]}, ...): refresh from a passing run")
     listed = sorted(((t, n) for n, t in times.items() if t >= a.min), reverse=True)
     if not listed:
         sys.exit(f"{a.log}: no test took {a.min} s or more")

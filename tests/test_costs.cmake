@@ -3,7 +3,7 @@
 # history (build/Testing/Temporary/CTestCostData.txt), so without these the
 # longest tests could start last and leave one core idle at the end. The
 # costs are the seconds each took in a full `scripts/test.sh` run on 2 cores
-# (two tests at a time); they order the run and change no result. A name
+# (its `ctest -j 2`, two tests at a time); they order the run and change no result. A name
 # that no longer exists is ignored by ctest. ctest keeps weighing these
 # fixed costs into its own timing history, so refresh them when a test's
 # time changes much: scripts/refresh_test_costs.py rewrites the list from a

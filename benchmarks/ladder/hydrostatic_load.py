@@ -64,8 +64,8 @@ def summary(path, t0, t1, tip, length):
     if len(kinds) != 1:
         sys.exit(f"{path}: expected one structure outline among the snapshots, found {kinds}")
     snaps = [run.snapshot(p) for t, p in run.snapshots[kinds[0]] if t0 <= t <= t1]
-    if not snaps:
-        sys.exit(f"{path}: no outline snapshot in [{t0}, {t1}] s")
+    if len(snaps) < 2:
+        sys.exit(f"{path}: fewer than two outline snapshots in [{t0}, {t1}] s")
     points = np.mean([s["points"][:, :2] for s in snaps], axis=0)
     loads = np.mean([s["fields"]["pressure_load"][0][:, :2] + s["fields"]["contact_load"][0][:, :2] for s in snaps],
                     axis=0)

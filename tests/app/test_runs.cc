@@ -80,7 +80,7 @@ TEST(Runs, XdmfSidecarsReadWithMeshio) {
       << said << "(python3-meshio is installed by scripts/setup.sh)";
   std::printf("%s", said.c_str());
   EXPECT_NE(said.find("particles.xdmf: 3 steps"), std::string::npos) << said;
-  EXPECT_NE(said.find("plate.xdmf: 3 steps"), std::string::npos) << said;
+  EXPECT_NE(said.find("\nplate.xdmf: 3 steps"), std::string::npos) << said;  // not outline_plate's
   EXPECT_NE(said.find("outline_plate.xdmf: 3 steps"), std::string::npos) << said;
   EXPECT_NE(said.find("outline_plate: the nodal loads sum to the force series at "), std::string::npos)
       << said;

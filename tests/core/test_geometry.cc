@@ -38,8 +38,8 @@ TEST(Geometry, ClosedSegmentsIntersectWhenTheyCrossTouchOrOverlap) {
   EXPECT_TRUE(segments_intersect(Vec2(0, 0), Vec2(1, 0), Vec2(0.5, 0), Vec2(0.5, 1)));  // an end on the other
   EXPECT_TRUE(segments_intersect(Vec2(0, 0), Vec2(2, 0), Vec2(1, 0), Vec2(3, 0)));   // collinear, overlapping
   EXPECT_FALSE(segments_intersect(Vec2(0, 0), Vec2(1, 0), Vec2(2, 0), Vec2(3, 0)));  // collinear, apart
-  // Collinear only to rounding (two segments of one slanted face, the
-  // orientation tests' products of opposite sign by a last bit): apart.
+  // Collinear only to rounding (two segments of one slanted face; one
+  // orientation product a last bit off zero, the other zero): apart.
   EXPECT_FALSE(segments_intersect(Vec2(0.14925, 0.0075), Vec2(0.149, 0.005), Vec2(0.14875, 0.0025),
                                   Vec2(0.1485, 0.0)));
   EXPECT_FALSE(segments_intersect(Vec2(0, 0), Vec2(1, 0), Vec2(2, -1), Vec2(2, 1)));  // on the line, beyond the end
