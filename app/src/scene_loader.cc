@@ -50,6 +50,7 @@ OutputSettings read_output(const ConfigNode& root, double t_end) {
       o.flush_interval_s = out->number("flush_interval", 5.0, Range::positive());
     }
     o.checkpoint_interval_s = out->number("checkpoint_interval", o.checkpoint_interval_s, Range::non_negative());
+    o.plate_outlines = out->boolean("plate_outlines", false);
   }
   return o;
 }

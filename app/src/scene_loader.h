@@ -18,6 +18,7 @@ struct OutputSettings {
   double snapshot_interval = 0.05;   ///< s; 0 = no snapshots
   double flush_interval_s = 5.0;     ///< wall seconds between flushes
   double checkpoint_interval_s = 60.0;  ///< wall seconds between checkpoints; 0 = none
+  bool plate_outlines = false;  ///< snapshots of each plate's outline with its nodal loads
 };
 
 struct Scene {

@@ -176,7 +176,8 @@ INSTANTIATE_TEST_SUITE_P(
              "beta, ratio"},
         Case{"output_as_list", replace(kBase, "output: {snapshot_interval: 0}", "output: [1, 2]"), "",
              "scene.yaml:4: output: expected a section of key: value pairs, got a list; keys here: "
-             "checkpoint_interval, flush_interval, flush_interval_s, snapshot_interval, timeseries_interval"},
+             "checkpoint_interval, flush_interval, flush_interval_s, plate_outlines, snapshot_interval, "
+             "timeseries_interval"},
         Case{"empty_fluid_section", kBase + "fluid:\n", "",
              "scene.yaml:14: fluid: empty value; give a value or a section, or remove the key"},
         Case{"set_fluid_dx_empty", kBase + "fluid: {dx: 0.006, water: {depth: 0.10}}\n", "--set fluid.dx=",

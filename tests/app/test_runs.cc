@@ -66,7 +66,9 @@ TEST(Runs, XdmfSidecarsReadWithMeshio) {
   const auto dir = scratch("meshio");
   const auto out = dir / "out";
   const auto r = run_config("wet_free_vibration.yaml", out,
-                            "--set fluid.dx=0.006 --set time.end=0.004 --set output.snapshot_interval=0.002", dir);
+                            "--set fluid.dx=0.006 --set time.end=0.004 --set output.snapshot_interval=0.002 "
+                            "--set output.plate_outlines=true",
+                            dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string xdmf = slurp(out / "particles.xdmf");
   EXPECT_NE(xdmf.find("/vertices</DataItem>"), std::string::npos) << xdmf.substr(0, 800);
