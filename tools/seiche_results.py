@@ -73,12 +73,15 @@ class Run:
             if "/timeseries/time" not in f:
                 raise RunFileError(f"{self.path}: no /timeseries/time dataset (not a seiche run file?)")
             ts = f["/timeseries"]
-            self.time = ts["time"][:]
+            # The rows every series holds (a run killed inside a flush may
+            # leave some series longer; files without the attribute: all).
+            rows = int(ts.attrs["rows"]) if "rows" in ts.attrs else None
+            self.time = ts["time"][:rows]
             for name, ds in ts.items():
                 if name == "time" or not isinstance(ds, h5py.Dataset) or ds.ndim != 1:
                     continue
                 values = ds[:]
-                n = min(len(values), len(self.time))  # a killed run may leave one ragged row
+                n = min(len(values), len(self.time))
                 self.series[name] = values[:n]
                 self.units[name] = text(ds.attrs["units"]) if "units" in ds.attrs else ""
             if "/fields" in f:

@@ -97,6 +97,22 @@ struct RunWriter::Impl {
     }
     s.written = rows;
   }
+  // The rows every series holds on disk, as /timeseries' `rows` attribute,
+  // written after the flush that put them there and flushed itself: HDF5
+  // may write a dataset's new extent before H5Fflush (its metadata cache
+  // evicts when full), so a kill inside a flush can leave some series
+  // longer than others; a reader takes `rows` of each (docs/output.md).
+  // Written in place, so a kill never finds the attribute missing.
+  void commit_rows() {
+    const double rows = static_cast<double>(time.written);
+    if (H5Aexists(timeseries, "rows") > 0) {
+      H5Handle attr(H5Aopen(timeseries, "rows", H5P_DEFAULT), H5Aclose, "H5Aopen /timeseries rows");
+      check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &rows), "H5Awrite /timeseries rows");
+    } else {
+      write_double_attribute(timeseries, "rows", rows);
+    }
+    check(H5Fflush(file, H5F_SCOPE_GLOBAL), "H5Fflush");
+  }
   void cut_series(Series& s) {
     hsize_t size[1] = {s.written};
     check(H5Dset_extent(s.dataset, size), "H5Dset_extent /timeseries/" + s.name);
@@ -251,6 +267,7 @@ RunWriter::RunWriter(const std::string& dir, const std::string& resolved_scene, 
   impl_->time.units = "s";
   impl_->create_dataset(impl_->time);
   check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "H5Fflush");
+  impl_->commit_rows();
 }
 
 namespace {
@@ -361,6 +378,7 @@ RunWriter::RunWriter(const std::string& dir, double flush_interval_s, const Stat
   }
   write_string_attribute(I.meta, "status", "running");
   check(H5Fflush(I.file, H5F_SCOPE_GLOBAL), "H5Fflush");
+  I.commit_rows();
   for (const auto& [name, records] : I.snapshots) I.write_xdmf(name);
 }
 
@@ -424,6 +442,7 @@ void RunWriter::flush() {
   I.append(I.time);
   for (auto& s : I.series) I.append(s);
   check(H5Fflush(I.file, H5F_SCOPE_GLOBAL), "H5Fflush");
+  I.commit_rows();
   I.last_flush = std::chrono::steady_clock::now();
 }
 

@@ -8,8 +8,8 @@ python3-meshio. Exit 0 and one line per check; exit 1 with the first problem.
         sum to its force series
     /usr/bin/python3 tests/app/run_folder_check.py killed RUN_DIR
         a run killed (SIGKILL) while it wrote: run.h5 opens, /meta/status is
-        still `running`, every series has as many rows as /timeseries/time
-        and the times increase, every sidecar is whole XML whose every
+        still `running`, every series holds at least the rows /timeseries'
+        `rows` attribute counts and the times increase over them, every sidecar is whole XML whose every
         DataItem names a dataset run.h5 holds with the stated dimensions, and
         meshio reads it
     /usr/bin/python3 tests/app/run_folder_check.py export RUN_DIR EXPORT_DIR DT
@@ -111,14 +111,17 @@ def check_killed(run):
         if status != "running":
             fail(f"status '{status}', expected 'running'")
         ts = h5["timeseries"]
-        t = ts["time"][()]
-        if len(t) == 0:
+        if "rows" not in ts.attrs:
+            fail("/timeseries has no 'rows' attribute")
+        rows = int(ts.attrs["rows"])
+        if rows == 0:
             fail("no rows")
+        for name in ts:  # a kill inside a flush may leave some longer, none shorter
+            if ts[name].shape[0] < rows:
+                fail(f"/timeseries/{name} has {ts[name].shape[0]} rows, /timeseries says {rows}")
+        t = ts["time"][:rows]
         if np.any(np.diff(t) <= 0):
             fail("the times do not increase")
-        for name in ts:
-            if ts[name].shape[0] != len(t):
-                fail(f"/timeseries/{name} has {ts[name].shape[0]} rows, time has {len(t)}")
         n_items = 0
         sidecars = sorted(glob.glob(os.path.join(run, "*.xdmf")))
         for path in sidecars:
