@@ -364,6 +364,9 @@ RunWriter::RunWriter(const std::string& dir, double flush_interval_s, const Stat
         throw InputError("resume: run.h5 has no snapshot " + r.group + ", which the checkpoint counts");
   // Now the rows and snapshots written after the checkpoint are dropped:
   // /fields/<kind>/<k> for k at or past the checkpoint's count of <kind>.
+  // The row count first, so a kill while the series are cut finds none
+  // shorter than it.
+  I.commit_rows();
   I.cut_series(I.time);
   for (auto& s : I.series) I.cut_series(s);
   for (const std::string& kind : h5::link_names(I.fields, "/fields")) {
@@ -378,7 +381,6 @@ RunWriter::RunWriter(const std::string& dir, double flush_interval_s, const Stat
   }
   write_string_attribute(I.meta, "status", "running");
   check(H5Fflush(I.file, H5F_SCOPE_GLOBAL), "H5Fflush");
-  I.commit_rows();
   for (const auto& [name, records] : I.snapshots) I.write_xdmf(name);
 }
 
