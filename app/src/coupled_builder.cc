@@ -21,7 +21,7 @@ std::vector<Vec2> outline(const coupling::Structure& s, bool undeformed) {
 }  // namespace
 
 std::shared_ptr<Model> build_coupled(const ConfigNode* solid, const ConfigNode* fluid, const ConfigNode* coupling,
-                                     const SceneCommon& common) {
+                                     const SceneCommon& common, bool plate_outlines) {
   const coupling::CouplingParams params =
       coupling ? coupling::CouplingParams::read(*coupling, common.tank) : coupling::CouplingParams{};
   std::vector<coupling::StructurePart> parts;
@@ -53,8 +53,10 @@ std::shared_ptr<Model> build_coupled(const ConfigNode* solid, const ConfigNode* 
   const auto water = fluid::build_fluid(*fluid, common, polygons);
   if (params.bend_in && !(water->settle_time() > 0.0))
     coupling->fail("bend_in", "the structures bend in while the water settles: give fluid.settle_time > 0");
-  return std::make_shared<coupling::CoupledModel>(coupling::FluidPart{water, water}, std::move(parts), params,
-                                                  common.body_force);
+  auto model = std::make_shared<coupling::CoupledModel>(coupling::FluidPart{water, water}, std::move(parts), params,
+                                                        common.body_force);
+  model->set_plate_outlines(plate_outlines);
+  return model;
 }
 
 }  // namespace seiche::app

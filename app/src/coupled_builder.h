@@ -12,8 +12,8 @@
 namespace seiche::app {
 
 /// `solid` may be null (fluid with rigid walls only); `coupling` may be null
-/// (defaults).
+/// (defaults). `plate_outlines`: output.plate_outlines.
 std::shared_ptr<Model> build_coupled(const ConfigNode* solid, const ConfigNode* fluid, const ConfigNode* coupling,
-                                     const SceneCommon& common);
+                                     const SceneCommon& common, bool plate_outlines);
 
 }  // namespace seiche::app

@@ -146,18 +146,6 @@ void record_row(RunWriter& writer, const Scene& scene, double t) {
   writer.end_row();
 }
 
-// The model's snapshots, less the plates' outlines (`outline_<plate>`: the
-// boundary nodes with the water's and the contact's nodal loads) unless
-// output.plate_outlines asks for them.
-std::vector<Snapshot> snapshots_to_write(const Model& model, const OutputSettings& output) {
-  std::vector<Snapshot> all = model.snapshots();
-  if (output.plate_outlines) return all;
-  std::vector<Snapshot> kept;
-  for (Snapshot& s : all)
-    if (s.name.rfind("outline_", 0) != 0) kept.push_back(std::move(s));
-  return kept;
-}
-
 // The results a run is made for, which the end of a run prints: the largest
 // tip displacement and gauge levels and when, the measured periods,
 // frequencies and damping (or why they are absent). Every other /meta entry
@@ -297,7 +285,7 @@ void run_scene(Scene& scene, const RunOptions& options) {
       next_series = t + scene.output.timeseries_interval;
     }
     if (scene.output.snapshot_interval > 0.0 && (t >= next_snapshot - eps || (last && t > next_snapshot - 0.5 * scene.output.snapshot_interval))) {
-      writer.snapshot(snapshots_to_write(model, scene.output), t);
+      writer.snapshot(model.snapshots(), t);
       next_snapshot += scene.output.snapshot_interval;
       while (next_snapshot <= t + eps) next_snapshot += scene.output.snapshot_interval;
     }

@@ -84,14 +84,14 @@ Scene load_scene(const std::string& file, const std::vector<std::string>& overri
   } else if (fluid && !solid) {
     if (coupling) {
       s.kind = "coupled (fluid and rigid structures)";
-      s.model = build_coupled(nullptr, &*fluid, &*coupling, s.common);
+      s.model = build_coupled(nullptr, &*fluid, &*coupling, s.common, s.output.plate_outlines);
     } else {
       s.kind = "fluid";
       s.model = fluid::build_fluid(*fluid, s.common);
     }
   } else if (fluid && solid) {
     s.kind = "coupled";
-    s.model = build_coupled(&*solid, &*fluid, coupling ? &*coupling : nullptr, s.common);
+    s.model = build_coupled(&*solid, &*fluid, coupling ? &*coupling : nullptr, s.common, s.output.plate_outlines);
   } else {
     root.fail("the scene needs a solid section, a fluid section or both");
   }

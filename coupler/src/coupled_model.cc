@@ -518,7 +518,7 @@ std::vector<Snapshot> CoupledModel::snapshots() const {
       auto s = p.model->snapshots();
       out.insert(out.end(), s.begin(), s.end());
     }
-    if (p.structure->n_boundary_nodes() > 0) {
+    if (p.structure->n_boundary_nodes() > 0 && (!p.model || plate_outlines_)) {
       // The outline's nodes as points (a rigid wall's only picture), with
       // the water's and the contacts' forces lumped at each node (the step's
       // accepted loads, as pressure_force_* and contact_force_* sum them).

@@ -486,6 +486,8 @@ TEST(Runs, SigkillLeavesAReadableRun) {
     const std::string said = slurp(log);
     EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << "killed " << wait << " ms after the first rows: " << said;
     std::printf("killed %d ms after the first rows: %s", wait, said.c_str());
+    // A plate's outline snapshots are opt-in (output.plate_outlines).
+    EXPECT_FALSE(std::filesystem::exists(out / "outline_plate.xdmf"));
     std::fflush(stdout);  // before the next fork copies the buffer
     std::filesystem::remove_all(dir);
   }

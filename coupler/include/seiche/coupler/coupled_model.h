@@ -128,6 +128,10 @@ class CoupledModel final : public Model {
   double coupler_dt_limit() const;
   /// Thinnest wall of each structure (m), measured once on the initial boundary.
   const std::vector<double>& thickness() const { return thickness_; }
+  /// Whether snapshots() carries each plate's outline with its nodal loads
+  /// (`outline_<plate>`, output.plate_outlines); rigid walls' (`wall_<name>`)
+  /// always come, as their only picture.
+  void set_plate_outlines(bool on) { plate_outlines_ = on; }
   const std::vector<Contact>& last_contacts() const { return contacts_; }
   const std::vector<double>& last_multipliers() const { return lambda_; }
   const CouplingStepReport& last_report() const { return report_; }
@@ -166,6 +170,7 @@ class CoupledModel final : public Model {
 
   FluidPart fluid_;
   std::vector<StructurePart> structures_;
+  bool plate_outlines_ = false;
   std::vector<const Structure*> structure_ptrs_;
   std::deque<HeldStructure> held_;  // until the water has settled (fluid.settle_time) or the run resumed
   std::vector<const Structure*> held_ptrs_;
