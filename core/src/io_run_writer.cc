@@ -266,8 +266,7 @@ RunWriter::RunWriter(const std::string& dir, const std::string& resolved_scene, 
   impl_->time.name = "time";
   impl_->time.units = "s";
   impl_->create_dataset(impl_->time);
-  check(H5Fflush(impl_->file, H5F_SCOPE_GLOBAL), "H5Fflush");
-  impl_->commit_rows();
+  impl_->commit_rows();  // rows 0, and the new file flushed
 }
 
 namespace {

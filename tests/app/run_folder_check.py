@@ -9,9 +9,9 @@ python3-meshio. Exit 0 and one line per check; exit 1 with the first problem.
     /usr/bin/python3 tests/app/run_folder_check.py killed RUN_DIR
         a run killed (SIGKILL) while it wrote: run.h5 opens, /meta/status is
         still `running`, every series holds at least the rows /timeseries'
-        `rows` attribute counts and the times increase over them, every sidecar is whole XML whose every
-        DataItem names a dataset run.h5 holds with the stated dimensions, and
-        meshio reads it
+        `rows` attribute counts and the times increase over them, every
+        sidecar is whole XML whose every DataItem names a dataset run.h5
+        holds with the stated dimensions, and meshio reads it
     /usr/bin/python3 tests/app/run_folder_check.py export RUN_DIR EXPORT_DIR DT
         `seiche export --csv --dt DT --vtk` output: timeseries.csv holds every
         series of run.h5 under `name (units)` on a uniform grid of step DT,
