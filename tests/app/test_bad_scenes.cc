@@ -133,8 +133,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"fluid_dt_above_the_stable_step",
              "name: fluid_dt\ntime: {end: 0.01, dt: 1.0e-3}\ntank: {length: 0.30, height: 0.25}\n"
              "fluid: {dx: 0.005, threads: 1, water: {depth: 0.05}}\n",
-             "", "scene.yaml:2: time.dt: value 1.0e-3: exceeds the stable time step 0.000184735 s of this scene; allowed: "
-                 "(0, 0.000184735], or 0 for automatic"},
+             "", "scene.yaml:2: time.dt: value 1.0e-3: exceeds the stable time step 0.000230919 s of this scene; allowed: "
+                 "(0, 0.000230919], or 0 for automatic"},
         Case{"set_plate_not_a_section", kBase, "--set solid.plates[0]=5",
              "--set: solid.plates[0]: expected a section of keys, got 5"},
         Case{"set_unknown_section", kBase, "--set frobnicate.x=1",

@@ -49,7 +49,7 @@ struct FluidParams {
   double gamma = 7.0;             ///< Tait exponent (1)
   ViscosityParams viscosity;
   double xsph = 0.005;            ///< XSPH epsilon (1), paper: 0.005
-  double cfl = 0.2;               ///< CFL number of the time-step limits (1)
+  double cfl = 0.25;              ///< CFL number of the time-step limits (1)
   double delta = 0.0;             ///< delta-SPH density diffusion coefficient (1); 0 = off
   int shepard_every = 0;          ///< Shepard density re-initialisation every n steps; 0 = off
   int reorder_every = 100;        ///< reorder particles by cell every n steps; 0 = never
