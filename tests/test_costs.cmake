@@ -9,23 +9,22 @@
 # time changes much: scripts/refresh_test_costs.py rewrites the list from a
 # full run's `ctest -j 2` output.
 set(seiche_test_costs
-  FluidValidation.ResonantSineForcingTenSeconds 151
-  PlateInWater.UndampedWetFreeVibrationGainsNoEnergy 98
-  FluidValidation.KernelCorrectionCarriesTheWeightAndSloshesAtTheLinearFrequency 47
-  PlateInWater.WetPeriodIsLongerThanDry 46
-  FluidValidation.FreeSloshingLowDissipation 43
-  FluidValidation.ShiftingKeepsALowDissipationWaterAtRest 39
-  FluidValidation.FreeSloshingPaperSettings 34
-  PlateInWater.WaterOnRubberStaysStable 29
-  PaperPulseC1Wet.CoarseRunMatchesReferenceAndFullResolutionPeak 29
-  PlateInWater.SoftPlateBendsLikeACantileverUnderTheLevelDifference 27
-  FluidValidation.WendlandKernelKeepsALowDissipationWaterOffPairs 22
-  PlateInWater.StiffPlateKeepsTwoCompartments 20
-  PlateInWater.SubmergedPlateAtRestStaysUpright 19
-  FluidValidation.HydrostaticTank 14
-  FluidValidation.DamBreakLowDissipationRunsThroughWithoutSurfaceTension 13
-  Runs.AKilledRunResumedRepeatsTheUninterruptedRun 12
-  Runs.SigkillLeavesAReadableRun 11)
+  FluidValidation.ResonantSineForcingTenSeconds 121
+  PlateInWater.UndampedWetFreeVibrationGainsNoEnergy 79
+  FluidValidation.KernelCorrectionCarriesTheWeightAndSloshesAtTheLinearFrequency 37
+  PlateInWater.WetPeriodIsLongerThanDry 37
+  FluidValidation.FreeSloshingLowDissipation 35
+  FluidValidation.ShiftingKeepsALowDissipationWaterAtRest 31
+  FluidValidation.FreeSloshingPaperSettings 27
+  PlateInWater.WaterOnRubberStaysStable 24
+  PaperPulseC1Wet.CoarseRunMatchesReferenceAndFullResolutionPeak 23
+  PlateInWater.SoftPlateBendsLikeACantileverUnderTheLevelDifference 22
+  FluidValidation.WendlandKernelKeepsALowDissipationWaterOffPairs 17
+  PlateInWater.StiffPlateKeepsTwoCompartments 16
+  PlateInWater.SubmergedPlateAtRestStaysUpright 16
+  Runs.SigkillLeavesAReadableRun 11
+  FluidValidation.HydrostaticTank 11
+  Runs.AKilledRunResumedRepeatsTheUninterruptedRun 11)
 list(LENGTH seiche_test_costs n)
 math(EXPR last "${n} - 1")
 foreach(i RANGE 0 ${last} 2)

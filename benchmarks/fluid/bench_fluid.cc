@@ -11,7 +11,7 @@
 // simulated second and memory per particle.
 //
 // --energy T runs the scale-1 tank for T simulated seconds at a fixed
-// dt = 3e-5 s (below its limit of 3.9e-5 s) and prints the kinetic and
+// dt = 3e-5 s (below its limit of 4.9e-5 s) and prints the kinetic and
 // mechanical energy with 17 digits, to compare two builds of the force pass.
 #include <omp.h>
 

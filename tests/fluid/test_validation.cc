@@ -117,7 +117,7 @@ TEST(FluidValidation, DamBreakFreeSlipFrontMatchesPeerCode) {
 // here, 2 000 times water's) holds the front back: within 5 % of the
 // experiment while T <= 1.22, and behind the free-slip front at every later
 // T by more than the free-slip test's tolerance. Later it falls behind the
-// experiment (-5.5 % at T = 2, -13 % at T = 3.35 at a/40; about half that at
+// experiment (-4.6 % at T = 2, -12.7 % at T = 3.35 at a/40; about half that at
 // a/80, since the friction scales with h): docs/fluid.md, "Walls".
 TEST(FluidValidation, DamBreakNoSlipFrontIsHeldBackByTheWall) {
   const FrontHistory h = dam_break_front(FluidParams::Walls::no_slip, 3.4);
@@ -214,8 +214,8 @@ TEST(FluidValidation, FreeSloshingPaperSettings) {
 // correction"). The floor carries the weight of the water (its mass, which
 // includes the hydrostatic compression, times g over the length) within
 // 0.3 % (+0.04 % measured, against -1.33 % uncorrected at this dx), and the paper's
-// sloshing frequency comes within 0.5 % of linear theory (-0.19 % measured,
-// against +0.68 % uncorrected); 3 mm, as the tests above.
+// sloshing frequency comes within 0.5 % of linear theory (-0.24 % measured,
+// against +1.19 % uncorrected); 3 mm, as the tests above.
 TEST(FluidValidation, KernelCorrectionCarriesTheWeightAndSloshesAtTheLinearFrequency) {
   FluidParams p = ftest::paper_tank(0.003);
   p.gradient_correction = FluidParams::GradientCorrection::kernel;
