@@ -88,12 +88,28 @@ solid::ModesScene modes_scene(const Scene& s) {
       m.rigid.emplace_back(lo, hi);
       m.rigid_names.push_back(cp.rigid_walls[i].name);
       const auto& mo = cp.rigid_walls[i].motion;
-      const bool sine_x = mo.type == coupling::RigidMotion::Type::sine && mo.amplitude.y() == 0.0;
-      if (sine_x) m.rigid_sine.push_back({mo.amplitude.x(), mo.frequency, mo.phase});
+      if (mo.type == coupling::RigidMotion::Type::sine)
+        m.rigid_sine.push_back({mo.amplitude, mo.rotation, mo.pivot, mo.frequency, mo.phase});
       else m.rigid_sine.emplace_back();
     }
   }
   return m;
+}
+
+// A rigid wall's velocity field per unit rate of its motion's time function,
+// U(x) = A + Theta ez x (x - P) (m), and the loads written for it: the force
+// along x, and with a rotation the moment about the pivot.
+solid::HydroelasticModes::RigidField rigid_motion_field(const solid::ModesScene::RigidSine& mo) {
+  return [mo](const Vec2& x) { return Vec2(mo.amplitude + mo.rotation * Vec2(-(x - mo.pivot).y(), (x - mo.pivot).x())); };
+}
+
+std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> rigid_outputs(
+    const solid::ModesScene::RigidSine& mo) {
+  std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> out;
+  out.push_back({"force_x", [](const Vec2&) { return Vec2(1.0, 0.0); }});
+  if (mo.rotation != 0.0)
+    out.push_back({"moment", [p = mo.pivot](const Vec2& x) { return Vec2(-(x - p).y(), (x - p).x()); }});
+  return out;
 }
 
 std::string pad3(int k) {
@@ -264,8 +280,10 @@ void write_results(const ModesRequest& r, const Scene& scene, const solid::Hydro
     std::vector<TableColumn> cols;
     for (std::size_t q = 0; q < forced->names.size(); ++q) {
       const std::string& n = forced->names[q];
-      const bool force = n.rfind("force_x_", 0) == 0;  // a rigid wall's load; the rest are displacements
-      cols.push_back({n, n + (force ? "_N_m" : "_m"), force ? "N/m" : "m", forced->value[q]});
+      // A rigid wall's loads; the rest are displacements.
+      const bool force = n.rfind("force_x_", 0) == 0, moment = n.rfind("moment_", 0) == 0;
+      cols.push_back({n, n + (force ? "_N_m" : moment ? "_N_m_m" : "_m"), force ? "N/m" : moment ? "N m/m" : "m",
+                      forced->value[q]});
     }
     if (scene.common.body_force.excitation) {
       TableColumn acc{"table_acceleration", "table_acceleration_m_s2", "m/s^2", {}};
@@ -276,7 +294,8 @@ void write_results(const ModesRequest& r, const Scene& scene, const solid::Hydro
     h5.attribute("/forced", "sloshing_damping_ratio", r.sloshing_damping);
     h5.attribute("/forced", "input",
                  "the scene's table motion and each rigid wall's sine motion, from rest: plates in their static state, "
-                 "water at rest; displacements about the static state, force_x_<wall> the water's force on the wall");
+                 "water at rest; displacements about the static state, force_x_<wall> the water's force on the wall, "
+                 "moment_<wall> its moment about the wall's pivot");
   }
 }
 
@@ -389,15 +408,26 @@ int run_modes(const ModesRequest& r) {
   }
   std::cout << "(each mode scaled so that its largest tip or surface displacement is 1 mm)\n";
   for (std::size_t w = 0; w < ms.rigid.size(); ++w) {
-    const double amp = ms.rigid_sine[w].amplitude, freq = ms.rigid_sine[w].frequency;
-    if (freq <= 0.0 || r.surface_potential_zero) continue;
-    const double fx = hm.rigid_translation_force(static_cast<int>(hm.plates().size() + w), freq);
-    const double fc = hm.rigid_translation_force(static_cast<int>(hm.plates().size() + w), freq, ms.sound_speed);
-    const double w2 = std::pow(2.0 * kPi * freq, 2);
-    std::cout << "rigid wall '" << ms.rigid_names[w] << "' moving as " << amp << " sin(2 pi " << freq
-              << " t) m along x: linear water force in phase with the displacement " << fx * amp
-              << " N/m, added mass at " << freq << " Hz " << fx / w2 << " kg/m; with the SPH water's compressibility (c0 = "
-              << ms.sound_speed << " m/s) " << fc * amp << " N/m, " << fc / w2 << " kg/m\n";
+    const auto& mo = ms.rigid_sine[w];
+    if (mo.frequency <= 0.0 || r.surface_potential_zero) continue;
+    const int k = static_cast<int>(hm.plates().size() + w);
+    const double w2 = std::pow(2.0 * kPi * mo.frequency, 2);
+    const auto motion = rigid_motion_field(mo);
+    std::cout << "rigid wall '" << ms.rigid_names[w] << "' moving as s = sin(2 pi " << mo.frequency
+              << " t): the linear water load in phase with s, incompressible; with the SPH water's compressibility (c0 = "
+              << ms.sound_speed << " m/s)\n";
+    for (const auto& [name, field] : rigid_outputs(mo)) {
+      const double fi = hm.rigid_harmonic_force(k, motion, field, mo.frequency);
+      const double fc = hm.rigid_harmonic_force(k, motion, field, mo.frequency, ms.sound_speed);
+      const bool moment = name == "moment";
+      const double per = moment ? mo.rotation : mo.amplitude.x();  // the load's own coordinate's amplitude
+      std::cout << "  " << (moment ? "moment about the pivot " : "force along x ") << fi << " / " << fc
+                << (moment ? " N m/m" : " N/m");
+      if (per != 0.0 && (moment ? mo.amplitude.squaredNorm() == 0.0 : mo.rotation == 0.0 && mo.amplitude.y() == 0.0))
+        std::cout << (moment ? ", added moment of inertia " : ", added mass ") << fi / (per * w2) << " / "
+                  << fc / (per * w2) << (moment ? " kg m^2/m" : " kg/m");
+      std::cout << "\n";
+    }
   }
   std::unique_ptr<solid::FrequencyResponse> resp;
   if (r.response)
@@ -414,17 +444,19 @@ int run_modes(const ModesRequest& r) {
       *forced = hm.forced(r.forced_end, r.forced_dt, r.sloshing_damping);
     }
     for (std::size_t w = 0; w < ms.rigid.size(); ++w) {
-      const auto [amp, freq, phase] = ms.rigid_sine[w];
-      if (freq <= 0.0) continue;
-      const solid::ReleaseResponse f = hm.rigid_sine_forced(static_cast<int>(hm.plates().size() + w), amp, freq,
-                                                            phase, r.forced_end, r.forced_dt,
-                                                            r.sloshing_damping);
+      const auto& mo = ms.rigid_sine[w];
+      if (mo.frequency <= 0.0) continue;
+      std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> outputs;
+      for (const auto& [name, field] : rigid_outputs(mo)) outputs.push_back({name + "_" + ms.rigid_names[w], field});
+      const solid::ReleaseResponse f =
+          hm.rigid_sine_forced(static_cast<int>(hm.plates().size() + w), rigid_motion_field(mo), outputs,
+                               mo.frequency, mo.phase, r.forced_end, r.forced_dt, r.sloshing_damping);
       forced->time = f.time;
-      forced->names.push_back("force_x_" + ms.rigid_names[w]);
-      forced->value.push_back(f.value[0]);
+      forced->names.insert(forced->names.end(), f.names.begin(), f.names.end());
+      forced->value.insert(forced->value.end(), f.value.begin(), f.value.end());
     }
     if (forced->names.empty())
-      throw InputError("--forced needs a table excitation or a rigid wall moving as a sine along x");
+      throw InputError("--forced needs a table excitation or a rigid wall moving as a sine");
   }
   std::cout << std::setprecision(3) << "time: mesh and plates " << z.seconds_mesh << " s, added mass "
             << z.seconds_added_mass << " s, eigenproblem " << z.seconds_eigen << " s\n";

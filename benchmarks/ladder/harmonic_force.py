@@ -4,7 +4,7 @@ its component in phase with the displacement and in quadrature, from a run file.
 
     /usr/bin/python3 benchmarks/ladder/harmonic_force.py RUN.h5 --frequency F --amplitude A
         [--phase-deg PHI] [--t0 1.0] [--t1 END] [--suffix ""] [--linear MODES.h5 --wall NAME]
-        [--windows DT]
+        [--windows DT] [--moment]
 
 Least squares of F(t) = pressure_force_x + contact_force_x on
 [c0 + c1 t + a sin(w t + phi) + b cos(w t + phi)] over whole cycles in
@@ -24,6 +24,11 @@ series) beside linear theory's (its force times the wall's velocity
 A w cos(w t + phi)): a start's slow transient (a sloshing mode beating with the
 motion) moves the work from window to window, and the two can be compared
 window by window.
+With --moment, the same for a wall rocking about its pivot (`motion.rotation_deg`,
+`motion.pivot`): the moment M(t) = pressure_moment + contact_moment about the
+pivot (N m/m) against linear theory's /forced/moment_<wall>, --amplitude the
+rotation's amplitude in radians, and the added moment of inertia a / (Theta
+w^2) (kg m^2/m) in place of the added mass.
 """
 import argparse
 import os
@@ -48,12 +53,17 @@ def main():
     ap.add_argument("--linear", help="modes.h5 of `seiche modes --forced` on the run's scene")
     ap.add_argument("--wall", default="plate", help="the rigid wall's name in --linear (default: plate)")
     ap.add_argument("--windows", type=float, help="with --linear: the work per cycle in windows of DT s from t = 0")
+    ap.add_argument("--moment", action="store_true",
+                    help="the moment about the wall's pivot; --amplitude is the rotation in rad")
     a = ap.parse_args()
     if a.windows is not None and (a.windows <= 0 or not a.linear):
         ap.error("--windows takes a positive DT and needs --linear")
     run = Run(a.file)
     t = run.time
-    F = run.series["pressure_force_x" + a.suffix] + run.series["contact_force_x" + a.suffix]
+    load = "moment" if a.moment else "force_x"
+    F = run.series["pressure_" + load + a.suffix] + run.series["contact_" + load + a.suffix]
+    unit, per, inertia = ("N m/m", "N m/m per rad", "added moment of inertia") if a.moment else ("N/m", "N/m per m", "added mass")
+    inertia_unit = "kg m^2/m" if a.moment else "kg/m"
     work = run.series.get("work_pressure_structures")
     w = 2 * np.pi * a.frequency
     phi = np.radians(a.phase_deg)
@@ -68,9 +78,10 @@ def main():
         return c, (F[m] - X @ c).std()
 
     def report(label, c, resid, per_cycle_energy=None):
-        print(f"{label}: f = {a.frequency} Hz, A = {a.amplitude} m, phase {a.phase_deg:g} deg, {int(n_cycles)} cycles in [{a.t0}, {t1:.3f}] s")
-        print(f"  in phase with displacement {c[2]:.4f} N/m, with velocity {c[3]:.4f} N/m, residual RMS {resid:.4f} N/m")
-        print(f"  force per unit displacement {c[2] / a.amplitude:.2f} N/m per m, added mass {c[2] / (a.amplitude * w * w):.3f} kg/m")
+        amp = f"Theta = {a.amplitude} rad" if a.moment else f"A = {a.amplitude} m"
+        print(f"{label}: f = {a.frequency} Hz, {amp}, phase {a.phase_deg:g} deg, {int(n_cycles)} cycles in [{a.t0}, {t1:.3f}] s")
+        print(f"  in phase with displacement {c[2]:.6g} {unit}, with velocity {c[3]:.6g} {unit}, residual RMS {resid:.4g} {unit}")
+        print(f"  load per unit displacement {c[2] / a.amplitude:.5g} {per}, {inertia} {c[2] / (a.amplitude * w * w):.5g} {inertia_unit}")
         line = f"  work on the water per cycle: {-np.pi * a.amplitude * c[3]:.3e} J/m from the fit"
         if per_cycle_energy is not None:
             line += f", {per_cycle_energy:.3e} J/m from the energy series"
@@ -84,7 +95,7 @@ def main():
     report(a.file, c, resid, energy)
     if a.linear:
         with h5py.File(a.linear, "r") as f:
-            name = "forced/force_x_" + a.wall
+            name = f"forced/{'moment' if a.moment else 'force_x'}_" + a.wall
             if name not in f:
                 raise SystemExit(f"{a.linear}: no /{name} (run `seiche modes SCENE --forced T:DT --output DIR`)")
             tl, Fl = f["forced/time"][()], f[name][()]

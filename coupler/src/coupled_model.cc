@@ -46,9 +46,12 @@ CoupledModel::CoupledModel(FluidPart fluid, std::vector<StructurePart> structure
       params_(std::move(params)),
       body_force_(std::move(body_force)) {
   SEICHE_CHECK(fluid_.particles != nullptr, "CoupledModel needs a particle system");
-  for (const auto& w : params_.rigid_walls)
-    structures_.push_back(
-        {nullptr, std::make_shared<RigidWall>(w.name, w.vertices, w.motion, w.edge_length)});
+  rigid_.assign(structures_.size(), nullptr);
+  for (const auto& w : params_.rigid_walls) {
+    auto wall = std::make_shared<RigidWall>(w.name, w.vertices, w.motion, w.edge_length);
+    rigid_.push_back(wall.get());
+    structures_.push_back({nullptr, std::move(wall)});
+  }
   for (const auto& p : structures_) {
     SEICHE_CHECK(p.structure != nullptr, "CoupledModel: a structure part without a structure");
     structure_ptrs_.push_back(p.structure.get());
@@ -60,6 +63,8 @@ CoupledModel::CoupledModel(FluidPart fluid, std::vector<StructurePart> structure
   pressure_prev_.assign(structures_.size(), {});
   report_.force.assign(structures_.size(), Vec2::Zero());
   report_.pressure_force.assign(structures_.size(), Vec2::Zero());
+  report_.moment.assign(structures_.size(), 0.0);
+  report_.pressure_moment.assign(structures_.size(), 0.0);
   const double settle = fluid_.particles->settle_time();
   SEICHE_CHECK(!params_.bend_in || settle > 0.0, "coupling.bend_in needs a particle system that settles");
   if (settle > 0.0) {
@@ -347,6 +352,8 @@ void CoupledModel::detect_invaders() {
   report_ = CouplingStepReport{};
   report_.force.assign(structures_.size(), Vec2::Zero());
   report_.pressure_force.assign(structures_.size(), Vec2::Zero());
+  report_.moment.assign(structures_.size(), 0.0);
+  report_.pressure_moment.assign(structures_.size(), 0.0);
   report_.n_invaders = static_cast<int>(contacts_.size());
   for (const Contact& c : contacts_) report_.max_overlap = std::max(report_.max_overlap, c.depth);
 }
@@ -431,6 +438,19 @@ void CoupledModel::accept() {
     Vec2 total = Vec2::Zero();
     for (const NodalLoad& l : pressure_loads_[k]) total += l.force;
     report_.pressure_force[k] = total;
+    if (const RigidWall* w = rigid_[k]) {
+      const Vec2 pivot = w->pivot();
+      auto moment = [&](const std::vector<NodalLoad>& loads) {
+        double m = 0.0;
+        for (const NodalLoad& l : loads) {
+          const Vec2 r = w->position(l.node) - pivot;
+          m += r.x() * l.force.y() - r.y() * l.force.x();
+        }
+        return m;
+      };
+      report_.pressure_moment[k] = moment(pressure_loads_[k]);
+      report_.moment[k] = moment(loads_[k]);
+    }
   }
   set_barriers(structure_ptrs_);
   StepTiming::time(timing_.structure, [&] {
@@ -491,6 +511,10 @@ void CoupledModel::record(TimeSeriesSink& out) const {
     out.put("contact_force_y" + suffix, "N/m", report_.force[k].y());
     out.put("pressure_force_x" + suffix, "N/m", report_.pressure_force[k].x());
     out.put("pressure_force_y" + suffix, "N/m", report_.pressure_force[k].y());
+    if (rigid_[k]) {
+      out.put("contact_moment" + suffix, "N m/m", report_.moment[k]);
+      out.put("pressure_moment" + suffix, "N m/m", report_.pressure_moment[k]);
+    }
   }
   if (params_.energy_budget) energy_.record(out, kinetic_energy_fluid());
 }

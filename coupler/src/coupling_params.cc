@@ -10,14 +10,21 @@ namespace seiche::coupling {
 
 namespace {
 
-RigidMotion read_motion(const ConfigNode& wall) {
+RigidMotion read_motion(const ConfigNode& wall, const Vec2& first_vertex) {
   RigidMotion m;
+  m.pivot = first_vertex;
   auto section = wall.optional_child("motion");
   if (!section) return m;
   const std::string type = section->choice("type", {"fixed", "sine"}, "fixed");
+  if (section->has("pivot")) m.pivot = section->vec2("pivot");
   if (type == "fixed") return m;
   m.type = RigidMotion::Type::sine;
-  m.amplitude = section->vec2("amplitude");
+  m.amplitude = section->vec2("amplitude", Vec2(0.0, 0.0));
+  m.rotation = section->number("rotation_deg", 0.0, Range::closed(-30.0, 30.0)) * M_PI / 180.0;
+  if (m.rotation != 0.0 && !section->has("pivot"))
+    section->fail("rotation_deg", "a rotating wall needs its pivot: give motion.pivot [x, y] (m)");
+  if (m.rotation == 0.0 && m.amplitude.squaredNorm() == 0.0)
+    section->fail("amplitude", "a sine motion needs an amplitude [ax, ay] (m) or a rotation_deg");
   m.frequency = section->number("frequency", Range::positive());
   m.phase = section->number("phase_deg", 0.0, Range::closed(-360.0, 360.0)) * M_PI / 180.0;
   return m;
@@ -53,17 +60,31 @@ RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
   const bool unsplit = edge == "inf" || edge == ".inf";
   p.edge_length = unsplit ? std::numeric_limits<double>::infinity()
                           : wall.number("edge_length", std::numeric_limits<double>::infinity(), Range::positive());
-  p.motion = read_motion(wall);
-  // Inside the tank over the whole motion: a sine moves each vertex within
-  // the box d in [-|A| (1 + |sin phi|), |A| (1 + |sin phi|)] per component.
-  const double reach = 1.0 + std::abs(std::sin(p.motion.phase));
-  const Vec2 extent = p.motion.amplitude.cwiseAbs() * reach;
+  p.motion = read_motion(wall, p.vertices.front());
+  // Inside the tank over the whole motion. The time function s(t) = sin(w t
+  // + phi) - sin(phi) covers [-1 - sin phi, 1 - sin phi]; a translation
+  // reaches its extremes at the ends, and the small rotations (|Theta| <= 30
+  // degrees) are sampled finely enough for the check. A vertex that lies on
+  // a tank wall at t = 0 (a flap hinged on the floor) may rock through that
+  // wall's line: the part behind it holds no water.
+  const double s_lo = -1.0 - std::sin(p.motion.phase), s_hi = 1.0 - std::sin(p.motion.phase);
+  const int samples = p.motion.type == RigidMotion::Type::fixed ? 0 : (p.motion.rotation == 0.0 ? 1 : 64);
+  const double tol = 1e-12;
   for (const Vec2& v : p.vertices) {
-    for (const Vec2& corner : {Vec2(v - extent), Vec2(v + extent)})
-      if (!tank.contains(corner, 1e-12))
+    const bool on[4] = {std::abs(v.x()) < tol, std::abs(v.x() - tank.length) < tol, std::abs(v.y()) < tol,
+                        std::abs(v.y() - tank.height) < tol};
+    for (int k = 0; k <= samples; ++k) {
+      const double st = samples == 0 ? 0.0 : s_lo + (s_hi - s_lo) * k / samples;
+      const double c = std::cos(p.motion.rotation * st), sn = std::sin(p.motion.rotation * st);
+      const Vec2 r = v - p.motion.pivot;
+      const Vec2 x = p.motion.pivot + p.motion.amplitude * st + Vec2(c * r.x() - sn * r.y(), sn * r.x() + c * r.y());
+      const bool inside = (on[0] || x.x() >= -tol) && (on[1] || x.x() <= tank.length + tol) &&
+                          (on[2] || x.y() >= -tol) && (on[3] || x.y() <= tank.height + tol);
+      if (!inside)
         wall.fail(shape == "rectangle" ? "corner" : "vertices",
-                  "the wall reaches " + fmt(corner) + ", outside the tank [0, " + fmt(tank.length) + "] x [0, " +
+                  "the wall reaches " + fmt(x) + ", outside the tank [0, " + fmt(tank.length) + "] x [0, " +
                       fmt(tank.height) + "]");
+    }
   }
   return p;
 }

@@ -9,22 +9,46 @@
 
 namespace seiche::coupling {
 
-Vec2 RigidMotion::displacement(double t) const {
-  if (type == Type::fixed) return Vec2::Zero();
-  const double w = 2.0 * M_PI * frequency;
-  return amplitude * (std::sin(w * t + phase) - std::sin(phase));
+double RigidMotion::s(double t) const {
+  if (type == Type::fixed) return 0.0;
+  return std::sin(2.0 * M_PI * frequency * t + phase) - std::sin(phase);
 }
 
-Vec2 RigidMotion::velocity(double t) const {
-  if (type == Type::fixed) return Vec2::Zero();
+double RigidMotion::s_dot(double t) const {
+  if (type == Type::fixed) return 0.0;
   const double w = 2.0 * M_PI * frequency;
-  return amplitude * (w * std::cos(w * t + phase));
+  return w * std::cos(w * t + phase);
 }
 
-Vec2 RigidMotion::acceleration(double t) const {
-  if (type == Type::fixed) return Vec2::Zero();
+double RigidMotion::s_ddot(double t) const {
+  if (type == Type::fixed) return 0.0;
   const double w = 2.0 * M_PI * frequency;
-  return amplitude * (-w * w * std::sin(w * t + phase));
+  return -w * w * std::sin(w * t + phase);
+}
+
+namespace {
+Vec2 perp(const Vec2& r) { return Vec2(-r.y(), r.x()); }  // the z axis crossed with r
+}  // namespace
+
+Vec2 RigidMotion::place(const Vec2& X, double t) const {
+  const double st = s(t);
+  const Vec2 r = X - pivot;
+  if (rotation == 0.0) return X + amplitude * st;
+  const double c = std::cos(rotation * st), sn = std::sin(rotation * st);
+  return pivot + amplitude * st + Vec2(c * r.x() - sn * r.y(), sn * r.x() + c * r.y());
+}
+
+Vec2 RigidMotion::velocity_at(const Vec2& x, double t) const {
+  // v = A s' + Theta s' ez x r, r from the pivot where it is now.
+  const Vec2 r = x - pivot - displacement(t);
+  return s_dot(t) * (amplitude + rotation * perp(r));
+}
+
+Vec2 RigidMotion::acceleration_at(const Vec2& x, double t) const {
+  // a = A s'' + Theta s'' ez x r - (Theta s')^2 r.
+  const Vec2 r = x - pivot - displacement(t);
+  const double w = rotation * s_dot(t);
+  return s_ddot(t) * (amplitude + rotation * perp(r)) - w * w * r;
 }
 
 RigidWall::RigidWall(std::string name, std::vector<Vec2> vertices, RigidMotion motion,
@@ -46,9 +70,6 @@ RigidWall::RigidWall(std::string name, std::vector<Vec2> vertices, RigidMotion m
   }
   const int n = static_cast<int>(reference_.size());
   for (int k = 0; k < n; ++k) edges_.push_back({k, (k + 1) % n});
-  // The state at t = 0, which the water's first force pass sees.
-  v_new_ = motion_.velocity(0.0);
-  a_new_ = motion_.acceleration(0.0);
 }
 
 std::vector<Vec2> RigidWall::rectangle(const Vec2& corner, const Vec2& size, double angle) {
@@ -70,9 +91,7 @@ std::vector<Vec2> rectangle_outline(const Vec2& corner, const Vec2& size, int nx
 
 void RigidWall::solve_step(double t, double dt, const std::vector<NodalLoad>&) {
   // The motion is prescribed: loads change nothing (they are the wall's reaction).
-  d_new_ = motion_.displacement(t + dt);
-  v_new_ = motion_.velocity(t + dt);
-  a_new_ = motion_.acceleration(t + dt);
+  t_new_ = t + dt;
   solved_ = true;
 }
 
@@ -84,17 +103,17 @@ void RigidWall::accept_step() {
   // Call order (interfaces.h): a step is solved before it is accepted.
   if (!solved_)
     throw RunError("rigid wall '" + name_ + "': accept_step() without a solve_step() since the last accept (call order, interfaces.h)");
-  d_old_ = d_new_;
+  t_old_ = t_new_;
   solved_ = false;
 }
 
 void RigidWall::save_state(StateArchive& out, const std::string& p) const {
-  out.put(p + "motion", std::vector<Vec2>{d_old_, d_new_, v_new_, a_new_});
+  out.put(p + "motion_time", std::vector<double>{t_old_, t_new_});
 }
 
 void RigidWall::restore_state(const StateArchive& in, const std::string& p) {
-  const std::vector<Vec2> m = in.vec2(p + "motion", 4);
-  d_old_ = m[0], d_new_ = m[1], v_new_ = m[2], a_new_ = m[3];
+  const std::vector<double>& m = in.get(p + "motion_time", 2);
+  t_old_ = m[0], t_new_ = m[1];
   solved_ = false;
 }
 

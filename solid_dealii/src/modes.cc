@@ -164,6 +164,8 @@ struct HydroelasticModes::Impl {
 
   void build_plates();
   void build_water();
+  /// The flux column of a rigid structure's wet faces moving with `field`.
+  Vec rigid_flux(int structure, const RigidField& field) const;
   void solve_modes();
   void summarise();
   double plate_strain(const Vec& q) const {
@@ -534,16 +536,32 @@ double HydroelasticModes::added_mass(int plate, const std::function<Vec2(const V
 }
 
 double HydroelasticModes::rigid_translation_force(int structure, double frequency, double sound_speed) const {
+  const auto x = [](const Vec2&) { return Vec2(1.0, 0.0); };
+  return rigid_harmonic_force(structure, x, x, frequency, sound_speed);
+}
+
+Vec HydroelasticModes::Impl::rigid_flux(int structure, const RigidField& field) const {
+  Vec b = Vec::Zero(pf.n_dofs);
+  for (const WetPoint& wp : pf.wet)
+    if (wp.solid == structure) {
+      const double vn = field(wp.x).dot(wp.normal) * wp.jxw;
+      for (const auto& [i, ni] : wp.phi) b[i] += ni * vn;
+    }
+  return b;
+}
+
+double HydroelasticModes::rigid_harmonic_force(int structure, const RigidField& motion, const RigidField& output,
+                                               double frequency, double sound_speed) const {
   const Impl& m = *impl_;
   SEICHE_CHECK(structure >= 0 && structure < static_cast<int>(m.lin.size() + m.scene.rigid.size()),
                "seiche modes: no such structure");
-  SEICHE_CHECK(m.n_s > 0, "seiche modes: the rigid translation force needs the free surface");
+  SEICHE_CHECK(m.n_s > 0, "seiche modes: the rigid body's harmonic force needs the free surface");
   // Velocity potential of the harmonic motion, phi e^{i omega t}: the weak
   // Laplace (Helmholtz, with a sound speed) problem with the free-surface
   // condition phi_y = omega^2 / g phi and the faces' normal velocity
-  // i omega X n_x:  (K - omega^2/g S - omega^2/c^2 M) phi = i omega X b.
-  // p = -rho i omega phi, and the force on the structure, int p n ds with n
-  // out of the water, is rho omega^2 X b^T (...)^-1 b.
+  // i omega X U.n:  (K - omega^2/g S - omega^2/c^2 M) phi = i omega X b_U.
+  // p = -rho i omega phi, and the generalised force int p V.n ds (n out of
+  // the water) is rho omega^2 X b_V^T (...)^-1 b_U.
   const double w2 = std::pow(2.0 * kPi * frequency, 2);
   const double k2 = sound_speed > 0.0 ? w2 / (sound_speed * sound_speed) : 0.0;
   std::vector<Eigen::Triplet<double>> t = m.pf.laplace;
@@ -553,13 +571,10 @@ double HydroelasticModes::rigid_translation_force(int structure, double frequenc
     for (const auto& e : m.pf.volume_mass) t.emplace_back(e.row(), e.col(), -k2 * e.value());
   SpMat A(m.pf.n_dofs, m.pf.n_dofs);
   A.setFromTriplets(t.begin(), t.end());
-  Vec b = Vec::Zero(m.pf.n_dofs);
-  for (const WetPoint& wp : m.pf.wet)
-    if (wp.solid == structure)
-      for (const auto& [i, ni] : wp.phi) b[i] += ni * wp.normal.x() * wp.jxw;
+  const Vec bu = m.rigid_flux(structure, motion), bv = m.rigid_flux(structure, output);
   Eigen::SparseLU<SpMat> lu(A);
   SEICHE_CHECK(lu.info() == Eigen::Success, "seiche modes: the forced potential problem is singular (a natural frequency)");
-  return m.rho * w2 * b.dot(lu.solve(b));
+  return m.rho * w2 * bv.dot(lu.solve(bu));
 }
 
 FrequencyResponse HydroelasticModes::response(double f0, double f1, int n, double sloshing_damping) const {
@@ -720,43 +735,54 @@ ReleaseResponse HydroelasticModes::forced(double t_end, double dt, double sloshi
 
 ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, double amplitude, double frequency, double phase,
                                                      double t_end, double dt, double sloshing_damping) const {
+  const RigidField x = [](const Vec2&) { return Vec2(1.0, 0.0); };
+  return rigid_sine_forced(structure, [amplitude](const Vec2&) { return Vec2(amplitude, 0.0); }, {{"force_x", x}},
+                           frequency, phase, t_end, dt, sloshing_damping);
+}
+
+ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, const RigidField& motion,
+                                                     const std::vector<std::pair<std::string, RigidField>>& outputs,
+                                                     double frequency, double phase, double t_end, double dt,
+                                                     double sloshing_damping) const {
   const Impl& m = *impl_;
   SEICHE_CHECK(structure >= static_cast<int>(m.lin.size()) &&
                    structure < static_cast<int>(m.lin.size() + m.scene.rigid.size()),
                "seiche modes: no such rigid wall");
   SEICHE_CHECK(m.n_s > 0, "seiche modes: the rigid wall's forced history needs the free surface");
   SEICHE_CHECK(t_end > 0.0 && dt > 0.0 && frequency > 0.0, "seiche modes: the forced history needs t_end, dt, f > 0");
-  // The wall's displacement w(t) joins the unknowns q as a prescribed one.
-  // Its flux column b (unit x velocity of its wet faces) gives the mass
-  // coupling M_qw = rho B^T K^+ b and M_ww = rho b^T K^+ b. With q = Q y:
-  //   y_k'' + D_k y_k' + lambda_k y_k = -c_k w'',  c = Q^T M_qw,
-  // and the water's force on the wall, -(M_wq q'' + M_ww w''), is
-  //   F = sum_k c_k (lambda_k y_k + D_k y_k') + (sum_k c_k^2 - M_ww) w''.
-  // w = A (sin(omega t + phi) - sin phi) from rest: the velocity jumps to
-  // A omega cos phi at t = 0 (as the SPH wall's does), which starts each mode
-  // with y_k' = -c_k A omega cos phi; then w'' = -A omega^2 sin(omega t + phi),
-  // linear between samples, and each mode is stepped exactly as in forced().
-  // The volume constraints (q = Z r) hold each body of water's volume with
-  // the structures at rest: a wall whose translation changes a body's volume
-  // (one that splits the tank) would need its own term there, so it is refused.
-  Vec b = Vec::Zero(m.pf.n_dofs);
+  // The wall moves with the velocity field s'(t) U(x) (U per unit s', m),
+  // s = sin(omega t + phi) - sin phi: its coordinate s joins the unknowns q
+  // as a prescribed one. Its flux column b_U gives the mass couplings
+  // M_qs = rho B^T K^+ b_U and M_ss = rho b_U^T K^+ b_U. With q = Q y:
+  //   y_k'' + D_k y_k' + lambda_k y_k = -c_k s'',  c = Q^T M_qs,
+  // and the water's generalised force on a virtual motion V (the force
+  // along x for V = (1, 0), the moment about P for V = ez x (x - P)),
+  // -(M_Vq q'' + M_Vs s''), is
+  //   F_V = sum_k c_V,k (lambda_k y_k + D_k y_k') + (c_V . c - M_Vs) s'',
+  // c_V = Q^T M_qV and M_Vs = rho b_V^T K^+ b_U. From rest the velocity
+  // jumps to omega cos phi U at t = 0 (as the SPH wall's does), which starts
+  // each mode with y_k' = -c_k omega cos phi; then s'' = -omega^2 sin(omega
+  // t + phi), linear between samples, and each mode is stepped exactly as in
+  // forced(). The volume constraints (q = Z r) hold each body of water's
+  // volume with the structures at rest: a motion that changes a body's volume
+  // (a wall that splits the tank, one lifted off the floor) would need its
+  // own term there, so it is refused.
+  const Vec b = m.rigid_flux(structure, motion);
   std::vector<double> net(m.n_comp, 0.0);
   double total = 0.0;
   for (const WetPoint& wp : m.pf.wet)
     if (wp.solid == structure)
       for (const auto& [i, ni] : wp.phi) {
-        b[i] += ni * wp.normal.x() * wp.jxw;
-        net[m.comp[i]] += ni * wp.normal.x() * wp.jxw;
-        total += std::abs(ni * wp.normal.x() * wp.jxw);
+        const double q = ni * motion(wp.x).dot(wp.normal) * wp.jxw;
+        net[m.comp[i]] += q;
+        total += std::abs(q);
       }
   for (double n : net)
     if (std::abs(n) > 1e-9 * total)
-      throw InputError("seiche modes --forced: the rigid wall's translation changes the volume of a body of water "
-                       "(it splits the tank); its force history from rest is not computed");
+      throw InputError("seiche modes --forced: the rigid wall's motion changes the volume of a body of water "
+                       "(it splits the tank, or leaves the floor); its force history from rest is not computed");
   const Dense phi = m.solver->solve(Dense(b));
-  const Vec M_qw = m.rho * (m.B.transpose() * phi.col(0));
-  const double M_ww = m.rho * b.dot(phi.col(0));
-  const Vec c = m.Q.transpose() * M_qw;
+  const Vec c = m.Q.transpose() * Vec(m.rho * (m.B.transpose() * phi.col(0)));
   const Vec D = m.modal_damping_diagonal(m.damping_on_modes(), sloshing_damping);
   const double w = 2.0 * kPi * frequency;
   const int n_t = static_cast<int>(std::floor(t_end / dt + 1e-9)) + 1;
@@ -764,12 +790,19 @@ ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, double ampli
   ReleaseResponse r;
   for (int i = 0; i < n_t; ++i) {
     r.time.push_back(i * dt);
-    acc[i] = -amplitude * w * w * std::sin(w * i * dt + phase);
+    acc[i] = -w * w * std::sin(w * i * dt + phase);
   }
-  r.names = {"force_x"};
-  r.value.assign(1, std::vector<double>(n_t, 0.0));
-  std::vector<double>& F = r.value[0];
-  for (int i = 0; i < n_t; ++i) F[i] = (c.squaredNorm() - M_ww) * acc[i];
+  // Each output's coupling to the modes and to the motion, then each mode
+  // stepped once for all outputs.
+  std::vector<Vec> cv;
+  r.value.assign(outputs.size(), std::vector<double>(n_t, 0.0));
+  for (std::size_t o = 0; o < outputs.size(); ++o) {
+    const Vec bv = m.rigid_flux(structure, outputs[o].second);
+    cv.push_back(m.Q.transpose() * Vec(m.rho * (m.B.transpose() * m.solver->solve(Dense(bv)).col(0))));
+    const double M_vs = m.rho * bv.dot(phi.col(0));
+    for (int i = 0; i < n_t; ++i) r.value[o][i] = (cv[o].dot(c) - M_vs) * acc[i];
+    r.names.push_back(outputs[o].first);
+  }
   for (int k = 0; k < c.size(); ++k) {
     Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
     A(0, 1) = 1.0;
@@ -778,14 +811,15 @@ ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, double ampli
     A(1, 2) = -c[k];
     A(2, 3) = 1.0;
     const Eigen::Matrix4d E = (A * dt).exp();
-    double y = 0.0, v = -c[k] * amplitude * w * std::cos(phase);
-    F[0] += c[k] * D[k] * v;
+    double y = 0.0, v = -c[k] * w * std::cos(phase);
+    for (std::size_t o = 0; o < outputs.size(); ++o) r.value[o][0] += cv[o][k] * D[k] * v;
     for (int i = 0; i + 1 < n_t; ++i) {
       const double slope = (acc[i + 1] - acc[i]) / dt;
       const double y1 = E(0, 0) * y + E(0, 1) * v + E(0, 2) * acc[i] + E(0, 3) * slope;
       v = E(1, 0) * y + E(1, 1) * v + E(1, 2) * acc[i] + E(1, 3) * slope;
       y = y1;
-      F[i + 1] += c[k] * (m.lambda[k] * y + D[k] * v);
+      for (std::size_t o = 0; o < outputs.size(); ++o)
+        r.value[o][i + 1] += cv[o][k] * (m.lambda[k] * y + D[k] * v);
     }
   }
   return r;

@@ -126,6 +126,52 @@ TEST(CoupledModel, ParticlesRideAPrescribedMotionFloor) {
   EXPECT_LT(max_force_error, 0.02);
 }
 
+// The wall's kinematics: each point keeps its distance to the pivot, which
+// translates with the wall; velocity and acceleration are the time
+// derivatives of the position (central differences).
+TEST(RigidMotion, RotationAboutAMovingPivot) {
+  RigidMotion m;
+  m.type = RigidMotion::Type::sine;
+  m.amplitude = Vec2(0.003, -0.001);
+  m.rotation = 0.2;
+  m.pivot = Vec2(0.15, 0.0);
+  m.frequency = 1.7;
+  m.phase = 0.4;
+  const Vec2 X(0.1515, 0.08);
+  EXPECT_LT((m.place(X, 0.0) - X).norm(), 1e-15);
+  const double h = 1e-5;
+  for (const double t : {0.1, 0.37, 0.9}) {
+    const Vec2 x = m.place(X, t);
+    EXPECT_NEAR((x - m.pivot - m.displacement(t)).norm(), (X - m.pivot).norm(), 1e-15);
+    const Vec2 v = (m.place(X, t + h) - m.place(X, t - h)) / (2 * h);
+    const Vec2 a = (m.place(X, t + h) - 2.0 * x + m.place(X, t - h)) / (h * h);
+    EXPECT_LT((m.velocity_at(x, t) - v).norm(), 1e-8 * v.norm()) << t;
+    EXPECT_LT((m.acceleration_at(x, t) - a).norm(), 1e-4 * a.norm()) << t;
+  }
+}
+
+// The moment series of a rigid wall: the water's wall loads about its pivot.
+TEST(CoupledModel, RigidWallMomentAboutItsPivot) {
+  RigidWallParams w;
+  w.name = "flap";
+  w.vertices = RigidWall::rectangle(Vec2(0.10, 0.0), Vec2(0.02, 0.04));  // edges 0..3: bottom, right, top, left
+  w.motion.pivot = Vec2(0.11, 0.0);
+  auto ps = std::make_shared<ScriptedParticles>();
+  ps->add(Vec2(0.2, 0.1), Vec2::Zero(), 1e-3);  // far from the wall: no contact
+  // 1 N/m along -x at each end of the right edge (0.12, 0) - (0.12, 0.04).
+  std::vector<BarrierLoad> l(4);
+  l[1] = {Vec2(-1.0, 0.0), Vec2(-1.0, 0.0)};
+  ps->wall_load_script = {l, l};
+  CoupledModel model = make_model(ps, {w});
+  model.step(0.0, 1e-4);
+  seiche::testing::LastRowSink sink;
+  model.record(sink);
+  EXPECT_NEAR(sink.values["pressure_force_x"], -2.0, 1e-12);
+  // -(0 (-1)) - (0.04 (-1)): the top end's push turns it counter-clockwise.
+  EXPECT_NEAR(sink.values["pressure_moment"], 0.04, 1e-12);
+  EXPECT_EQ(sink.values["contact_moment"], 0.0);
+}
+
 TEST(CoupledModel, NoTunnellingAtTheLargestVelocity) {
   // 3 mm rigid plate; particles at 10 m/s, dt = 1 ms: 10 mm per step.
   RigidWallParams plate;

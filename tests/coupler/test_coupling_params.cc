@@ -56,6 +56,52 @@ coupling:
   EXPECT_EQ(ramp.n_boundary_nodes(), 5u + 6u + 2u);  // sides of 0.05, 0.054, 0.02 m split
 }
 
+// A flap hinged on the floor: its base corners rock through the floor's line
+// (the part behind it holds no water), which a translation may not do.
+TEST(CouplingParams, RotatingWallAboutAPivot) {
+  const CouplingParams p = read(R"(
+coupling:
+  rigid_walls:
+    - {name: flap, shape: rectangle, corner: [0.1485, 0.0], size: [0.003, 0.08],
+       motion: {type: sine, rotation_deg: 2.0, pivot: [0.15, 0.0], frequency: 2.0}}
+)");
+  const RigidMotion& m = p.rigid_walls[0].motion;
+  EXPECT_NEAR(m.rotation, 2.0 * M_PI / 180.0, 1e-15);
+  EXPECT_EQ(m.amplitude, Vec2(0.0, 0.0));
+  EXPECT_EQ(m.pivot, Vec2(0.15, 0.0));
+  // Without a motion, the moment's point is the first vertex (a rectangle's corner).
+  const CouplingParams fixed = read(R"(
+coupling:
+  rigid_walls:
+    - {name: w, shape: rectangle, corner: [0.1, 0.0], size: [0.01, 0.05]}
+)");
+  EXPECT_EQ(fixed.rigid_walls[0].motion.pivot, Vec2(0.1, 0.0));
+  const std::string no_pivot = error_of(R"(
+coupling:
+  rigid_walls:
+    - {name: flap, shape: rectangle, corner: [0.1485, 0.0], size: [0.003, 0.08],
+       motion: {type: sine, rotation_deg: 2.0, frequency: 2.0}}
+)");
+  EXPECT_NE(no_pivot.find("coupling.rigid_walls[0].motion.rotation_deg"), std::string::npos) << no_pivot;
+  EXPECT_NE(no_pivot.find("pivot"), std::string::npos) << no_pivot;
+  const std::string still = error_of(R"(
+coupling:
+  rigid_walls:
+    - {name: flap, shape: rectangle, corner: [0.1485, 0.0], size: [0.003, 0.08],
+       motion: {type: sine, frequency: 2.0}}
+)");
+  EXPECT_NE(still.find("coupling.rigid_walls[0].motion.amplitude"), std::string::npos) << still;
+  // The flap's top, 0.08 m above a pivot 0.005 m from the tank's end wall,
+  // swings through that wall at 5 degrees.
+  const std::string through = error_of(R"(
+coupling:
+  rigid_walls:
+    - {name: flap, shape: rectangle, corner: [0.0035, 0.0], size: [0.003, 0.08],
+       motion: {type: sine, rotation_deg: 5.0, pivot: [0.005, 0.0], frequency: 2.0}}
+)");
+  EXPECT_NE(through.find("outside the tank"), std::string::npos) << through;
+}
+
 TEST(CouplingParams, RejectsBadInput) {
   EXPECT_NE(error_of("coupling: {tunnelling_fractio: 0.5}").find("tunnelling_fractio"),
             std::string::npos);

@@ -142,6 +142,32 @@ TEST(Modes, AddedMassOfRigidWallMatchesWestergaard) {
   }
 }
 
+// The same wall rotating about its foot (a flap hinged on the floor): the
+// horizontal velocity of its faces is -y per unit rotation rate, and per side
+//   I_a = rho (H / 2) sum_n a_n^2 coth(k_n l) / k_n,  k_n = (2n - 1) pi / (2 H),
+//   a_n = (2 / H) int_0^H y cos(k_n y) dy = (2 / H) (H (-1)^(n+1) / k_n - 1 / k_n^2),
+// the added moment of inertia about the foot (kg m^2/m).
+TEST(Modes, AddedInertiaOfAHingedRigidWallMatchesTheSeries) {
+  const double length = 0.30, depth = 0.10;
+  ModesOptions o;
+  o.count = 1;
+  o.surface_potential_zero = true;
+  const HydroelasticModes m(split_by_plate(length, depth, 1e9), o);
+  const double l = 0.5 * (length - 0.003);
+  double per_side = 0.0;
+  for (int n = 1; n < 4000; ++n) {
+    const double k = (2 * n - 1) * pi / (2 * depth);
+    const double a = 2.0 / depth * (depth * (n % 2 == 1 ? 1.0 : -1.0) / k - 1.0 / (k * k));
+    per_side += 0.5 * depth * a * a / (std::tanh(k * l) * k);
+  }
+  const double exact = 2.0 * 1000.0 * per_side;
+  const Vec2 foot(0.5 * length, 0.0);
+  const double got = m.added_mass(0, [foot](const Vec2& x) { return Vec2(-(x - foot).y(), (x - foot).x()); });
+  std::printf("rigid wall hinged at its foot: added moment of inertia %.6f kg m^2/m, series %.6f, error %+.3f %%\n", got,
+              exact, 100 * (got / exact - 1));
+  EXPECT_NEAR(got / exact, 1.0, 1e-3);
+}
+
 // The paper's scene (Q1 4 x 40 plate in the 0.30 m tank, 0.10 m of water):
 // the water's mesh converges; the first two modes are the plate-and-gap
 // sloshing mode and the plate's own.
@@ -397,6 +423,41 @@ TEST(Modes, RigidWallForcedHistorySettlesOnTheHarmonicForce) {
         EXPECT_LT(std::abs(r.value[0][0]), 0.5 * std::abs(steady)) << f << " Hz";
       }
     }
+}
+
+// A rigid wall rocking about its foot, from rest: its moment history settles
+// on the harmonic moment of rigid_harmonic_force(), and the force along x on
+// the force the wall's translation field gives for the same motion.
+TEST(Modes, RockingRigidWallForcedHistorySettlesOnTheHarmonicMoment) {
+  const HydroelasticModes m(tank_with_rigid_plate(), one_mode());
+  const Vec2 foot(0.15, 0.0);
+  const double theta = 0.025, t_end = 120.0, dt = 1e-3;
+  const HydroelasticModes::RigidField rock = [foot](const Vec2& x) { return Vec2(-(x - foot).y(), (x - foot).x()); };
+  const HydroelasticModes::RigidField along_x = [](const Vec2&) { return Vec2(1.0, 0.0); };
+  const auto motion = [&](const Vec2& x) { return Vec2(theta * rock(x)); };
+  for (const double f : {2.0, 5.0}) {  // between the sloshing modes, as the translation's test
+  const double w = 2 * pi * f;
+  const auto r = m.rigid_sine_forced(0, motion, {{"moment", rock}, {"force_x", along_x}}, f, 0.0, t_end, dt, 0.01);
+  ASSERT_EQ(r.names, (std::vector<std::string>{"moment", "force_x"}));
+  for (int o = 0; o < 2; ++o) {
+    double ss = 0, sc = 0, cc = 0, fs = 0, fc = 0;
+    for (std::size_t i = 0; i < r.time.size(); ++i) {
+      if (r.time[i] < t_end - 10.0 / f) continue;
+      const double sn = std::sin(w * r.time[i]), cs = std::cos(w * r.time[i]), F = r.value[o][i];
+      ss += sn * sn, sc += sn * cs, cc += cs * cs, fs += F * sn, fc += F * cs;
+    }
+    const double det = ss * cc - sc * sc, a = (fs * cc - fc * sc) / det, b = (fc * ss - fs * sc) / det;
+    const double steady = m.rigid_harmonic_force(0, motion, o == 0 ? rock : along_x, f);
+    std::printf("rigid wall rocking %.3f rad at %g Hz, %s from rest, last 10 of %g s: in phase %.6f, quadrature %.6f; "
+                "harmonic %.6f (%+.3f %%)\n", theta, f, r.names[o].c_str(), t_end, a, b, steady, 100 * (a / steady - 1));
+    EXPECT_NEAR(a / steady, 1.0, 0.01) << r.names[o] << " at " << f << " Hz";
+    EXPECT_LT(std::abs(b), 0.05 * std::abs(a)) << r.names[o] << " at " << f << " Hz";
+  }
+  }
+  // The top moves along -x as s grows; the water's inertial load, -m_a x'', is
+  // along the displacement, so negative in phase with s.
+  EXPECT_LT(m.rigid_harmonic_force(0, motion, along_x, 5.0), 0.0);
+  EXPECT_GT(m.rigid_harmonic_force(0, motion, rock, 5.0), 0.0);
 }
 
 // The force on a rigidly translating structure with the free surface tends,

@@ -94,6 +94,9 @@ struct CouplingStepReport {
   int load_passes = 0;           ///< redone water force passes this step (coupling.load_iterations)
   std::vector<Vec2> force;       ///< total contact force on each structure (N/m)
   std::vector<Vec2> pressure_force;  ///< total force of the water's wall images on each structure (N/m)
+  /// The same loads' moments (N m/m, counter-clockwise) about each rigid
+  /// wall's pivot where it is now (RigidMotion::pivot); 0 for other structures.
+  std::vector<double> moment, pressure_moment;
 };
 
 class CoupledModel final : public Model {
@@ -178,6 +181,7 @@ class CoupledModel final : public Model {
   BodyForce body_force_;
   ContactDetector detector_;
   std::vector<double> thickness_;
+  std::vector<const RigidWall*> rigid_;  // per structure: the rigid wall it is, or null
   std::vector<std::vector<NodalLoad>> loads_;  // last contact loads per structure
   // The water's loads through its wall images (ParticleSystem::barrier_loads)
   // at t and t - dt, per structure, and the load the structure is solved with

@@ -13,18 +13,33 @@
 
 namespace seiche::coupling {
 
-/// Prescribed translation of a rigid wall relative to the tank:
-///   d(t) = A (sin(omega t + phi) - sin(phi)),  omega = 2 pi f,
-/// so the wall is at its given position at t = 0. Type "fixed" has d = 0.
+/// Prescribed motion of a rigid wall relative to the tank, a translation and
+/// a rotation about a pivot with one time function:
+///   s(t) = sin(omega t + phi) - sin(phi),  omega = 2 pi f,
+///   d(t) = A s(t),  theta(t) = Theta s(t),
+///   x(X, t) = P + d(t) + R(theta(t)) (X - P),
+/// so the wall is at its given position at t = 0 (P the pivot at t = 0, X a
+/// point of the wall then). Type "fixed" has s = 0.
 struct RigidMotion {
   enum class Type { fixed, sine };
   Type type = Type::fixed;
   Vec2 amplitude{0.0, 0.0};  ///< A (m)
+  double rotation = 0.0;     ///< Theta (rad, counter-clockwise)
+  Vec2 pivot{0.0, 0.0};      ///< P (m): the rotation's centre and the moment's point, at t = 0
   double frequency = 0.0;    ///< f (Hz)
   double phase = 0.0;        ///< phi (rad)
-  Vec2 displacement(double t) const;  ///< m
-  Vec2 velocity(double t) const;      ///< m/s
-  Vec2 acceleration(double t) const;  ///< m/s^2
+  double s(double t) const;       ///< the time function (1)
+  double s_dot(double t) const;   ///< 1/s
+  double s_ddot(double t) const;  ///< 1/s^2
+  Vec2 displacement(double t) const { return amplitude * s(t); }    ///< m
+  Vec2 velocity(double t) const { return amplitude * s_dot(t); }    ///< m/s
+  Vec2 acceleration(double t) const { return amplitude * s_ddot(t); }  ///< m/s^2
+  /// Where the point X of the wall at t = 0 is at t (m).
+  Vec2 place(const Vec2& X, double t) const;
+  /// The velocity (m/s) and acceleration (m/s^2) of the wall's point now at
+  /// x, at time t.
+  Vec2 velocity_at(const Vec2& x, double t) const;
+  Vec2 acceleration_at(const Vec2& x, double t) const;
 };
 
 /// Counter-clockwise boundary nodes of a rectangle with lower-left corner
@@ -46,10 +61,10 @@ class RigidWall final : public Structure {
   std::string name() const override { return name_; }
   std::size_t n_boundary_nodes() const override { return reference_.size(); }
   const std::vector<BoundaryEdge>& boundary_edges() const override { return edges_; }
-  Vec2 position_old(int node) const override { return reference_[node] + d_old_; }
-  Vec2 position(int node) const override { return reference_[node] + d_new_; }
-  Vec2 velocity(int) const override { return v_new_; }
-  Vec2 prescribed_acceleration(int) const override { return a_new_; }
+  Vec2 position_old(int node) const override { return motion_.place(reference_[node], t_old_); }
+  Vec2 position(int node) const override { return motion_.place(reference_[node], t_new_); }
+  Vec2 velocity(int node) const override { return motion_.velocity_at(position(node), t_new_); }
+  Vec2 prescribed_acceleration(int node) const override { return motion_.acceleration_at(position(node), t_new_); }
   void solve_step(double t, double dt, const std::vector<NodalLoad>& loads) override;
   void compliance(const std::vector<NodalLoad>& loads, std::vector<Vec2>& du) const override;
   /// Its motion is prescribed and does not answer the load: the load it
@@ -60,6 +75,9 @@ class RigidWall final : public Structure {
   void restore_state(const StateArchive& in, const std::string& prefix) override;
 
   const RigidMotion& motion() const { return motion_; }
+  /// The pivot where it is now, in the trial state (m): the point the
+  /// water's moment on the wall is taken about.
+  Vec2 pivot() const { return motion_.pivot + motion_.displacement(t_new_); }
   /// Polygon corners at t = 0 (before any edge splitting).
   const std::vector<Vec2>& corners() const { return corners_; }
 
@@ -69,7 +87,7 @@ class RigidWall final : public Structure {
   std::vector<Vec2> reference_;  // boundary nodes at t = 0
   std::vector<BoundaryEdge> edges_;
   RigidMotion motion_;
-  Vec2 d_old_{0.0, 0.0}, d_new_{0.0, 0.0}, v_new_{0.0, 0.0}, a_new_{0.0, 0.0};
+  double t_old_ = 0.0, t_new_ = 0.0;  // the accepted and the trial state's times (s)
   bool solved_ = false;  // a solve_step since the last accept_step (the call order's check)
 };
 

@@ -37,11 +37,15 @@ struct ModesScene {
   std::vector<std::pair<Vec2, Vec2>> water;       ///< water boxes (lo, hi), m; plates and walls are cut out
   std::vector<std::pair<Vec2, Vec2>> rigid;       ///< axis-aligned rigid walls (lo, hi), m, held fixed
   std::vector<std::string> rigid_names;
-  /// A rigid wall's prescribed horizontal motion A (sin(2 pi f t + phi) - sin phi).
+  /// A rigid wall's prescribed motion, a translation A s(t) and a rotation
+  /// Theta s(t) about the pivot P, s = sin(2 pi f t + phi) - sin phi
+  /// (coupling::RigidMotion).
   struct RigidSine {
-    double amplitude = 0.0;  ///< A, m (0 if the wall does not move so)
-    double frequency = 0.0;  ///< f, Hz (0 if the wall does not move so)
-    double phase = 0.0;      ///< phi, rad
+    Vec2 amplitude{0.0, 0.0};  ///< A, m
+    double rotation = 0.0;     ///< Theta, rad
+    Vec2 pivot{0.0, 0.0};      ///< P, m
+    double frequency = 0.0;    ///< f, Hz (0 if the wall does not move)
+    double phase = 0.0;        ///< phi, rad
   };
   std::vector<RigidSine> rigid_sine;  ///< one per rigid wall
   std::vector<std::pair<std::string, double>> gauges;  ///< level gauges (name, x in m)
@@ -164,6 +168,16 @@ class HydroelasticModes {
   /// rigid_translation_force() is reached only after many cycles.
   ReleaseResponse rigid_sine_forced(int structure, double amplitude, double frequency, double phase, double t_end,
                                     double dt, double sloshing_damping) const;
+  /// A velocity field of a rigid wall's wet faces (m/s per unit rate).
+  using RigidField = std::function<Vec2(const Vec2&)>;
+  /// The same for any rigid motion: the wall moves with the velocity s'(t)
+  /// motion(x), s = sin(2 pi f t + phi) - sin phi, and each output is the
+  /// water's generalised force for its virtual velocity field (V = (1, 0):
+  /// the force along x, N/m; V = ez x (x - P): the moment about P, N m/m),
+  /// named as given.
+  ReleaseResponse rigid_sine_forced(int structure, const RigidField& motion,
+                                    const std::vector<std::pair<std::string, RigidField>>& outputs, double frequency,
+                                    double phase, double t_end, double dt, double sloshing_damping) const;
   /// Added mass (kg/m) of plate `plate` moving with the velocity field v(x)
   /// (per unit amplitude) on its wet faces, with phi = 0 on the still
   /// surface: rho * int phi dphi/dn ds.
@@ -176,6 +190,12 @@ class HydroelasticModes {
   /// `sound_speed` (m/s) the water is compressible (Helmholtz), as a
   /// weakly-compressible SPH water with that c0 is.
   double rigid_translation_force(int structure, double frequency, double sound_speed = 0.0) const;
+  /// The same for any rigid motion: the wet faces move as X cos(2 pi f t)
+  /// motion(x), and the generalised force for the virtual velocity `output`
+  /// (as in rigid_sine_forced), per unit X, in phase with X. Symmetric in
+  /// the two fields (reciprocity).
+  double rigid_harmonic_force(int structure, const RigidField& motion, const RigidField& output, double frequency,
+                              double sound_speed = 0.0) const;
 
   struct Impl;
 
