@@ -413,7 +413,7 @@ int run_modes(const ModesRequest& r) {
     const int k = static_cast<int>(hm.plates().size() + w);
     const double w2 = std::pow(2.0 * kPi * mo.frequency, 2);
     const auto motion = rigid_motion_field(mo);
-    std::cout << "rigid wall '" << ms.rigid_names[w] << "' moving as s = sin(2 pi " << mo.frequency
+    std::cout << std::setprecision(5) << "rigid wall '" << ms.rigid_names[w] << "' moving as s = sin(2 pi " << mo.frequency
               << " t): the linear water load in phase with s, incompressible; with the SPH water's compressibility (c0 = "
               << ms.sound_speed << " m/s)\n";
     for (const auto& [name, field] : rigid_outputs(mo)) {
