@@ -4,7 +4,7 @@ its component in phase with the displacement and in quadrature, from a run file.
 
     /usr/bin/python3 benchmarks/ladder/harmonic_force.py RUN.h5 --frequency F --amplitude A
         [--phase-deg PHI] [--t0 1.0] [--t1 END] [--suffix ""] [--linear MODES.h5 --wall NAME]
-        [--windows DT] [--moment]
+        [--windows DT] [--moment] [--plot OUT.png --labels A,B,...]
 
 Least squares of F(t) = pressure_force_x + contact_force_x on
 [c0 + c1 t + a sin(w t + phi) + b cos(w t + phi)] over whole cycles in
@@ -29,6 +29,8 @@ With --moment, the same for a wall rocking about its pivot (`motion.rotation_deg
 pivot (N m/m) against linear theory's /forced/moment_<wall>, --amplitude the
 rotation's amplitude in radians, and the added moment of inertia a / (Theta
 w^2) (kg m^2/m) in place of the added mass.
+Several run files are fitted one after another; with --plot, each run's load
+over the window's last three cycles is drawn beside linear theory's from rest.
 """
 import argparse
 import os
@@ -43,7 +45,7 @@ from seiche_results import Run  # noqa: E402
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("file")
+    ap.add_argument("files", nargs="+")
     ap.add_argument("--frequency", type=float, required=True)
     ap.add_argument("--amplitude", type=float, required=True)
     ap.add_argument("--phase-deg", type=float, default=0.0, help="the wall's motion.phase_deg (default 0)")
@@ -53,12 +55,25 @@ def main():
     ap.add_argument("--linear", help="modes.h5 of `seiche modes --forced` on the run's scene")
     ap.add_argument("--wall", default="plate", help="the rigid wall's name in --linear (default: plate)")
     ap.add_argument("--windows", type=float, help="with --linear: the work per cycle in windows of DT s from t = 0")
+    ap.add_argument("--plot", help="PNG: each run's load and linear theory's over the last three cycles")
+    ap.add_argument("--labels", help="comma-separated legend labels for the runs (default: the file names)")
     ap.add_argument("--moment", action="store_true",
                     help="the moment about the wall's pivot; --amplitude is the rotation in rad")
     a = ap.parse_args()
     if a.windows is not None and (a.windows <= 0 or not a.linear):
         ap.error("--windows takes a positive DT and needs --linear")
-    run = Run(a.file)
+    labels = a.labels.split(",") if a.labels else a.files
+    if len(labels) != len(a.files):
+        ap.error("--labels needs one label per run file")
+    curves = []
+    for path in a.files:
+        curves.append(one_run(a, path))
+    if a.plot:
+        plot(a, curves, labels)
+
+
+def one_run(a, path):
+    run = Run(path)
     t = run.time
     load = "moment" if a.moment else "force_x"
     F = run.series["pressure_" + load + a.suffix] + run.series["contact_" + load + a.suffix]
@@ -92,7 +107,7 @@ def main():
     if work is not None:
         i0, i1 = np.searchsorted(t, a.t0), min(np.searchsorted(t, t1), len(t) - 1)
         energy = -(work[i1] - work[i0]) / ((t[i1] - t[i0]) * a.frequency)
-    report(a.file, c, resid, energy)
+    report(path, c, resid, energy)
     if a.linear:
         with h5py.File(a.linear, "r") as f:
             name = f"forced/{'moment' if a.moment else 'force_x'}_" + a.wall
@@ -114,6 +129,33 @@ def main():
                 run_w = -(np.interp(hi, t, work) - np.interp(lo, t, work)) / cycles
                 lin_w = (np.interp(hi, tl, wl) - np.interp(lo, tl, wl)) / cycles
                 print(f"    [{lo:g}, {hi:g}] s  {run_w:+.3e}  {lin_w:+.3e}  {run_w - lin_w:+.3e}")
+    m = (t >= t1 - 3 / a.frequency - 1e-9) & (t <= t1 + 1e-9)
+    curve = {"t": t[m], "F": F[m], "unit": unit, "load": load}
+    if a.linear:
+        ml = (tl >= t1 - 3 / a.frequency - 1e-9) & (tl <= t1 + 1e-9)
+        curve["tl"], curve["Fl"] = tl[ml], Fl[ml]
+    return curve
+
+
+def plot(a, curves, labels):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for c, lab in zip(curves, labels):
+        ax.plot(c["t"], c["F"], lw=0.7, label=lab)
+    if "tl" in curves[0]:
+        ax.plot(curves[0]["tl"], curves[0]["Fl"], "k--", lw=1.5, label="linear theory from rest (incompressible)")
+    name = "moment about the pivot" if a.moment else "force along x"
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel(f"the water's {name} ({curves[0]['unit']})")
+    ax.set_title(f"the water's load on the wall, {a.frequency:g} Hz")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(a.plot, dpi=110)
+    print(f"wrote {a.plot}")
+
 
 if __name__ == "__main__":
     main()

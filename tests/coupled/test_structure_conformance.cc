@@ -58,6 +58,8 @@ std::vector<Subject> subjects() {
          coupling::RigidMotion m;
          m.type = coupling::RigidMotion::Type::sine;
          m.amplitude = Vec2(0.002, 0.0);
+         m.rotation = 0.025;  // and rocking about its foot
+         m.pivot = Vec2(0.15, 0.0);
          m.frequency = 2.0;
          return std::shared_ptr<Structure>(std::make_shared<coupling::RigidWall>(
              "wall", coupling::RigidWall::rectangle(Vec2(0.1485, 0.0), Vec2(0.003, 0.08)), m));
