@@ -413,7 +413,8 @@ int run_modes(const ModesRequest& r) {
     const int k = static_cast<int>(hm.plates().size() + w);
     const double w2 = std::pow(2.0 * kPi * mo.frequency, 2);
     const auto motion = rigid_motion_field(mo);
-    std::cout << std::setprecision(5) << "rigid wall '" << ms.rigid_names[w] << "' moving as s = sin(2 pi " << mo.frequency
+    const auto precision = std::cout.precision(5);
+    std::cout << "rigid wall '" << ms.rigid_names[w] << "' moving as s = sin(2 pi " << mo.frequency
               << " t): the linear water load in phase with s, incompressible; with the SPH water's compressibility (c0 = "
               << ms.sound_speed << " m/s)\n";
     for (const auto& [name, field] : rigid_outputs(mo)) {
@@ -428,6 +429,7 @@ int run_modes(const ModesRequest& r) {
                   << fc / (per * w2) << (moment ? " kg m^2/m" : " kg/m");
       std::cout << "\n";
     }
+    std::cout.precision(precision);
   }
   std::unique_ptr<solid::FrequencyResponse> resp;
   if (r.response)

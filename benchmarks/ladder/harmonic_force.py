@@ -1,6 +1,8 @@
 #!/usr/bin/python3
-"""The water's force on a rigid wall driven as A (sin(2 pi f t + phi) - sin phi):
-its component in phase with the displacement and in quadrature, from a run file.
+"""The water's force on a rigid wall driven as A (sin(2 pi f t + phi) - sin phi),
+or its moment about the pivot of a wall rocked as Theta (sin(...) - sin phi)
+(--moment): the component in phase with the displacement and in quadrature,
+from run files.
 
     /usr/bin/python3 benchmarks/ladder/harmonic_force.py RUN.h5 --frequency F --amplitude A
         [--phase-deg PHI] [--t0 1.0] [--t1 END] [--suffix ""] [--linear MODES.h5 --wall NAME]

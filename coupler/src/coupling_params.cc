@@ -66,7 +66,8 @@ RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
   // reaches its extremes at the ends, and the small rotations (|Theta| <= 30
   // degrees) are sampled finely enough for the check. A vertex that lies on
   // a tank wall at t = 0 (a flap hinged on the floor) may rock through that
-  // wall's line: the part behind it holds no water.
+  // wall's line, the part behind it holding no water; its translation alone
+  // must keep it inside.
   const double s_lo = -1.0 - std::sin(p.motion.phase), s_hi = 1.0 - std::sin(p.motion.phase);
   const int samples = p.motion.type == RigidMotion::Type::fixed ? 0 : (p.motion.rotation == 0.0 ? 1 : 64);
   const double tol = 1e-12;
@@ -78,8 +79,10 @@ RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
       const double c = std::cos(p.motion.rotation * st), sn = std::sin(p.motion.rotation * st);
       const Vec2 r = v - p.motion.pivot;
       const Vec2 x = p.motion.pivot + p.motion.amplitude * st + Vec2(c * r.x() - sn * r.y(), sn * r.x() + c * r.y());
-      const bool inside = (on[0] || x.x() >= -tol) && (on[1] || x.x() <= tank.length + tol) &&
-                          (on[2] || x.y() >= -tol) && (on[3] || x.y() <= tank.height + tol);
+      const bool rocks = p.motion.rotation != 0.0;
+      const bool inside = tank.contains(v + p.motion.amplitude * st, tol) && (on[0] || x.x() >= -tol) &&
+                          (on[1] || x.x() <= tank.length + tol) && (on[2] || x.y() >= -tol) &&
+                          (on[3] || x.y() <= tank.height + tol) && (rocks || tank.contains(x, tol));
       if (!inside)
         wall.fail(shape == "rectangle" ? "corner" : "vertices",
                   "the wall reaches " + fmt(x) + ", outside the tank [0, " + fmt(tank.length) + "] x [0, " +

@@ -100,6 +100,16 @@ coupling:
        motion: {type: sine, rotation_deg: 5.0, pivot: [0.005, 0.0], frequency: 2.0}}
 )");
   EXPECT_NE(through.find("outside the tank"), std::string::npos) << through;
+  // A block on the floor may rock on it, not sink through it, rocking or not.
+  for (const std::string rotation : {"", "rotation_deg: 1.0, pivot: [0.105, 0.0], "}) {
+    const std::string sinks = error_of(R"(
+coupling:
+  rigid_walls:
+    - {name: block, shape: rectangle, corner: [0.1, 0.0], size: [0.01, 0.05],
+       motion: {type: sine, amplitude: [0.0, -0.005], )" + rotation + R"(frequency: 2.0}}
+)");
+    EXPECT_NE(sinks.find("outside the tank"), std::string::npos) << rotation << ": " << sinks;
+  }
 }
 
 TEST(CouplingParams, RejectsBadInput) {

@@ -1,6 +1,6 @@
 // A rigid obstacle in the tank: a closed counter-clockwise polygon (a thin
-// rectangle, a step, a ramp) that is fixed or translates with a prescribed
-// motion. It implements coupling::Structure with zero compliance, so the
+// rectangle, a step, a ramp) that is fixed or moves with a prescribed
+// motion, a translation and a rotation about a pivot. It implements coupling::Structure with zero compliance, so the
 // invader block reduces to dx_i = g_i n_i for each invader (the particle is put
 // back on the wall) and the multiplier lambda_i = k_i g_i is the wall's reaction.
 #pragma once

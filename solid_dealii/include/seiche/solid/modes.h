@@ -35,7 +35,7 @@ struct ModesScene {
   double water_density = 1000.0;                  ///< kg/m^3
   double sound_speed = 0.0;                       ///< the SPH water's c0 (m/s), for rigid_translation_force's comparison
   std::vector<std::pair<Vec2, Vec2>> water;       ///< water boxes (lo, hi), m; plates and walls are cut out
-  std::vector<std::pair<Vec2, Vec2>> rigid;       ///< axis-aligned rigid walls (lo, hi), m, held fixed
+  std::vector<std::pair<Vec2, Vec2>> rigid;       ///< axis-aligned rigid walls (lo, hi), m, held fixed in the modes
   std::vector<std::string> rigid_names;
   /// A rigid wall's prescribed motion, a translation A s(t) and a rotation
   /// Theta s(t) about the pivot P, s = sin(2 pi f t + phi) - sin phi
