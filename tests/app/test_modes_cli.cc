@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,59 @@ TEST(ModesCli, ForcedHistoryOfARunsStoredScene) {
   ASSERT_EQ(a.size(), 501u);
   EXPECT_EQ(units, "m/s^2");
   EXPECT_EQ(slurp(out / "forced.csv").rfind("time_s,tip_x_plate_m,", 0), 0u);
+}
+
+// A rigid wall rocked about its foot (configs/rigid_plate_rocking.yaml, rung
+// 3 rocking of docs/validation.md): `--forced` writes the water's moment
+// about the pivot from rest, and a coarse run's moment series (dx 6 mm, the
+// scene's alpha = 1) follows it in sign and size: in phase with linear
+// theory's within +-60 % (+45 % at this dx, +7 % at 3 mm with the ladder's
+// low-dissipation water), and the wall doing work on the water. A wrong
+// sign, lever arm or pivot in the rotation's kinematics or in the moment
+// fails it.
+TEST(ModesCli, ARockingWallsMomentFollowsLinearTheory) {
+  const auto dir = scratch("modes_rocking");
+  const std::string scene = SEICHE_SOURCE_DIR "/configs/rigid_plate_rocking.yaml";
+  const std::string sets = " --set coupling.rigid_walls[0].motion.frequency=6";
+  const auto lin = dir / "lin";
+  auto r = run_seiche("modes '" + scene + "'" + sets + " --count 1 --forced 1.0:0.0005 --output '" + lin.string() + "'",
+                      dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("added moment of inertia"), std::string::npos) << r.out;
+  std::string units;
+  const auto tl = read_dataset((lin / "modes.h5").string(), "/forced/time", &units);
+  const auto ml = read_dataset((lin / "modes.h5").string(), "/forced/moment_plate", &units);
+  EXPECT_EQ(units, "N m/m");
+  const auto run = dir / "run";
+  r = run_config("rigid_plate_rocking.yaml", run,
+                 "--set fluid.dx=0.006 --set time.end=1.0 --set output.timeseries_interval=0 --set fluid.threads=1" + sets,
+                 dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string h5 = (run / "run.h5").string();
+  const auto t = read_dataset(h5, "/timeseries/time");
+  const auto mp = read_dataset(h5, "/timeseries/pressure_moment", &units);
+  EXPECT_EQ(units, "N m/m");
+  const auto mc = read_dataset(h5, "/timeseries/contact_moment");
+  // Least squares of each on sin and cos of the motion over [0.5, 1] s.
+  const double w = 2.0 * 3.14159265358979323846 * 6.0;
+  auto fit = [&](const std::vector<double>& time, auto load) {
+    double ss = 0, sc = 0, cc = 0, fs = 0, fc = 0;
+    for (std::size_t i = 0; i < time.size(); ++i) {
+      if (time[i] < 0.5 - 1e-9) continue;
+      const double sn = std::sin(w * time[i]), cs = std::cos(w * time[i]), F = load(i);
+      ss += sn * sn, sc += sn * cs, cc += cs * cs, fs += F * sn, fc += F * cs;
+    }
+    const double det = ss * cc - sc * sc;
+    return std::pair<double, double>((fs * cc - fc * sc) / det, (fc * ss - fs * sc) / det);
+  };
+  const auto [a_lin, b_lin] = fit(tl, [&](std::size_t i) { return ml[i]; });
+  const auto [a_run, b_run] = fit(t, [&](std::size_t i) { return mp[i] + mc[i]; });
+  std::printf("rocking wall at 6 Hz, dx 6 mm: moment in phase %.4f N m/m, linear theory from rest %.4f (%+.1f %%); "
+              "with the velocity %.4f (linear %.4f)\n", a_run, a_lin, 100 * (a_run / a_lin - 1), b_run, b_lin);
+  EXPECT_LT(a_lin, 0.0);  // Theta < 0: the top swings along +x, the water's inertia turns the wall back
+  EXPECT_NEAR(a_run / a_lin, 1.0, 0.6);
+  // The work on the water per cycle, pi Theta (-b) > 0 with Theta < 0: b > 0.
+  EXPECT_GT(b_run, 0.0);
 }
 
 TEST(ModesCli, BadInputExitsTwoAndWritesNothing) {
