@@ -99,8 +99,12 @@ solid::ModesScene modes_scene(const Scene& s) {
 // A rigid wall's velocity field per unit rate of its motion's time function,
 // U(x) = A + Theta ez x (x - P) (m), and the loads written for it: the force
 // along x, and with a rotation the moment about the pivot.
+solid::HydroelasticModes::RigidField rocking_about(const Vec2& p) {
+  return [p](const Vec2& x) { return Vec2(-(x - p).y(), (x - p).x()); };  // ez x (x - P)
+}
+
 solid::HydroelasticModes::RigidField rigid_motion_field(const solid::ModesScene::RigidSine& mo) {
-  return [mo](const Vec2& x) { return Vec2(mo.amplitude + mo.rotation * Vec2(-(x - mo.pivot).y(), (x - mo.pivot).x())); };
+  return [mo, rock = rocking_about(mo.pivot)](const Vec2& x) { return Vec2(mo.amplitude + mo.rotation * rock(x)); };
 }
 
 std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> rigid_outputs(
@@ -108,7 +112,7 @@ std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> rigid_
   std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> out;
   out.push_back({"force_x", [](const Vec2&) { return Vec2(1.0, 0.0); }});
   if (mo.rotation != 0.0)
-    out.push_back({"moment", [p = mo.pivot](const Vec2& x) { return Vec2(-(x - p).y(), (x - p).x()); }});
+    out.push_back({"moment", rocking_about(mo.pivot)});
   return out;
 }
 

@@ -76,9 +76,7 @@ RigidWallParams read_wall(const ConfigNode& wall, const Tank& tank) {
                         std::abs(v.y() - tank.height) < tol};
     for (int k = 0; k <= samples; ++k) {
       const double st = samples == 0 ? 0.0 : s_lo + (s_hi - s_lo) * k / samples;
-      const double c = std::cos(p.motion.rotation * st), sn = std::sin(p.motion.rotation * st);
-      const Vec2 r = v - p.motion.pivot;
-      const Vec2 x = p.motion.pivot + p.motion.amplitude * st + Vec2(c * r.x() - sn * r.y(), sn * r.x() + c * r.y());
+      const Vec2 x = p.motion.place_at_s(v, st);
       const bool rocks = p.motion.rotation != 0.0;
       const bool inside = tank.contains(v + p.motion.amplitude * st, tol) && (on[0] || x.x() >= -tol) &&
                           (on[1] || x.x() <= tank.length + tol) && (on[2] || x.y() >= -tol) &&

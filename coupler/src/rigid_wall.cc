@@ -30,8 +30,7 @@ namespace {
 Vec2 perp(const Vec2& r) { return Vec2(-r.y(), r.x()); }  // the z axis crossed with r
 }  // namespace
 
-Vec2 RigidMotion::place(const Vec2& X, double t) const {
-  const double st = s(t);
+Vec2 RigidMotion::place_at_s(const Vec2& X, double st) const {
   const Vec2 r = X - pivot;
   if (rotation == 0.0) return X + amplitude * st;
   const double c = std::cos(rotation * st), sn = std::sin(rotation * st);

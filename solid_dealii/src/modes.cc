@@ -164,8 +164,8 @@ struct HydroelasticModes::Impl {
 
   void build_plates();
   void build_water();
-  /// The flux column of a rigid structure's wet faces moving with `field`.
-  Vec rigid_flux(int structure, const RigidField& field) const;
+  /// The flux column of a structure's wet faces moving with the velocity `field`.
+  Vec face_flux(int structure, const RigidField& field) const;
   void solve_modes();
   void summarise();
   double plate_strain(const Vec& q) const {
@@ -525,12 +525,7 @@ ModeFields HydroelasticModes::fields(int mode) const {
 double HydroelasticModes::added_mass(int plate, const std::function<Vec2(const Vec2&)>& velocity) const {
   const Impl& m = *impl_;
   SEICHE_CHECK(plate >= 0 && plate < static_cast<int>(m.lin.size()), "seiche modes: no such plate");
-  Dense flux = Dense::Zero(m.pf.n_dofs, 1);
-  for (const WetPoint& wp : m.pf.wet)
-    if (wp.solid == plate) {
-      const double vn = velocity(wp.x).dot(wp.normal) * wp.jxw;
-      for (const auto& [i, ni] : wp.phi) flux(i, 0) += ni * vn;
-    }
+  const Dense flux = m.face_flux(plate, velocity);
   const Dense phi = m.dirichlet->solve(flux);
   return m.rho * flux.col(0).dot(phi.col(0));
 }
@@ -540,7 +535,7 @@ double HydroelasticModes::rigid_translation_force(int structure, double frequenc
   return rigid_harmonic_force(structure, x, x, frequency, sound_speed);
 }
 
-Vec HydroelasticModes::Impl::rigid_flux(int structure, const RigidField& field) const {
+Vec HydroelasticModes::Impl::face_flux(int structure, const RigidField& field) const {
   Vec b = Vec::Zero(pf.n_dofs);
   for (const WetPoint& wp : pf.wet)
     if (wp.solid == structure) {
@@ -571,7 +566,7 @@ double HydroelasticModes::rigid_harmonic_force(int structure, const RigidField& 
     for (const auto& e : m.pf.volume_mass) t.emplace_back(e.row(), e.col(), -k2 * e.value());
   SpMat A(m.pf.n_dofs, m.pf.n_dofs);
   A.setFromTriplets(t.begin(), t.end());
-  const Vec bu = m.rigid_flux(structure, motion), bv = m.rigid_flux(structure, output);
+  const Vec bu = m.face_flux(structure, motion), bv = m.face_flux(structure, output);
   Eigen::SparseLU<SpMat> lu(A);
   SEICHE_CHECK(lu.info() == Eigen::Success, "seiche modes: the forced potential problem is singular (a natural frequency)");
   return m.rho * w2 * bv.dot(lu.solve(bu));
@@ -767,16 +762,10 @@ ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, const RigidF
   // volume with the structures at rest: a motion that changes a body's volume
   // (a wall that splits the tank, one lifted off the floor) would need its
   // own term there, so it is refused.
-  const Vec b = m.rigid_flux(structure, motion);
+  const Vec b = m.face_flux(structure, motion);
   std::vector<double> net(m.n_comp, 0.0);
-  double total = 0.0;
-  for (const WetPoint& wp : m.pf.wet)
-    if (wp.solid == structure)
-      for (const auto& [i, ni] : wp.phi) {
-        const double q = ni * motion(wp.x).dot(wp.normal) * wp.jxw;
-        net[m.comp[i]] += q;
-        total += std::abs(q);
-      }
+  for (int i = 0; i < m.pf.n_dofs; ++i) net[m.comp[i]] += b[i];
+  const double total = b.cwiseAbs().sum();
   for (double n : net)
     if (std::abs(n) > 1e-9 * total)
       throw InputError("seiche modes --forced: the rigid wall's motion changes the volume of a body of water "
@@ -797,7 +786,7 @@ ReleaseResponse HydroelasticModes::rigid_sine_forced(int structure, const RigidF
   std::vector<Vec> cv;
   r.value.assign(outputs.size(), std::vector<double>(n_t, 0.0));
   for (std::size_t o = 0; o < outputs.size(); ++o) {
-    const Vec bv = m.rigid_flux(structure, outputs[o].second);
+    const Vec bv = m.face_flux(structure, outputs[o].second);
     cv.push_back(m.Q.transpose() * Vec(m.rho * (m.B.transpose() * m.solver->solve(Dense(bv)).col(0))));
     const double M_vs = m.rho * bv.dot(phi.col(0));
     for (int i = 0; i < n_t; ++i) r.value[o][i] = (cv[o].dot(c) - M_vs) * acc[i];

@@ -35,7 +35,10 @@ struct RigidMotion {
   Vec2 velocity(double t) const { return amplitude * s_dot(t); }    ///< m/s
   Vec2 acceleration(double t) const { return amplitude * s_ddot(t); }  ///< m/s^2
   /// Where the point X of the wall at t = 0 is at t (m).
-  Vec2 place(const Vec2& X, double t) const;
+  Vec2 place(const Vec2& X, double t) const { return place_at_s(X, s(t)); }
+  /// The same where the time function has the value s (the tank check
+  /// samples the motion's range so).
+  Vec2 place_at_s(const Vec2& X, double s) const;
   /// The velocity (m/s) and acceleration (m/s^2) of the wall's point now at
   /// x, at time t.
   Vec2 velocity_at(const Vec2& x, double t) const;
