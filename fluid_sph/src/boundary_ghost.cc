@@ -11,9 +11,9 @@
 // looks through that face, and the corner is filled once; beside a thin plate
 // the layers reach past its far face, and only the near side's water sees
 // them. The ghost's pressure is extrapolated from the water that sees it,
-// P_g = sum_f (P_f + rho_f b . (x_g - x_f)) W_gf / sum_f W_gf (Adami, Hu &
-// Adams 2012, J. Comput. Phys. 231, with the structure's own acceleration
-// left out), its density follows from the equation of state, its velocity
+// P_g = sum_f (P_f + rho_f (b - a_g) . (x_g - x_f)) W_gf / sum_f W_gf, a_g
+// the structure's acceleration at the ghost (Adami, Hu & Adams 2012,
+// J. Comput. Phys. 231), its density follows from the equation of state, its velocity
 // is the water's (extrapolated the same way) with the normal part relative to
 // the edge reversed (free slip, Marrone et al. 2011), and the full pair
 // force on it, equal and opposite, is the structure's load at the ghost's foot.
