@@ -46,9 +46,11 @@ int parse_int(const std::string& flag, const std::string& text, int lo, int hi) 
   return static_cast<int>(v);
 }
 
-// The water, plates and rigid walls of a validated scene; `hydrostatic`
-// gets each rigid wall's hydrostatic load rates (zero for a fixed wall).
-solid::ModesScene modes_scene(const Scene& s, std::vector<HydrostaticRates>& hydrostatic) {
+// The water, plates and rigid walls of a validated scene; per rigid wall,
+// `motion` gets its prescribed motion and `hydrostatic` its hydrostatic load
+// rates (zero for a fixed wall).
+solid::ModesScene modes_scene(const Scene& s, std::vector<coupling::RigidMotion>& motion,
+                              std::vector<HydrostaticRates>& hydrostatic) {
   solid::ModesScene m;
   m.common = s.common;
   const ConfigNode& root = s.root;
@@ -90,9 +92,7 @@ solid::ModesScene modes_scene(const Scene& s, std::vector<HydrostaticRates>& hyd
       m.rigid.emplace_back(lo, hi);
       m.rigid_names.push_back(cp.rigid_walls[i].name);
       const auto& mo = cp.rigid_walls[i].motion;
-      if (mo.type == coupling::RigidMotion::Type::sine)
-        m.rigid_sine.push_back({mo.amplitude, mo.rotation, mo.pivot, mo.frequency, mo.phase});
-      else m.rigid_sine.emplace_back();
+      motion.push_back(mo);
       // The still level over the wall: the highest water box across its
       // middle (none: no water over it, no hydrostatic load).
       double level = 0.0;
@@ -114,12 +114,12 @@ solid::HydroelasticModes::RigidField rocking_about(const Vec2& p) {
   return [p](const Vec2& x) { return Vec2(-(x - p).y(), (x - p).x()); };  // ez x (x - P)
 }
 
-solid::HydroelasticModes::RigidField rigid_motion_field(const solid::ModesScene::RigidSine& mo) {
+solid::HydroelasticModes::RigidField rigid_motion_field(const coupling::RigidMotion& mo) {
   return [mo, rock = rocking_about(mo.pivot)](const Vec2& x) { return Vec2(mo.amplitude + mo.rotation * rock(x)); };
 }
 
 std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> rigid_outputs(
-    const solid::ModesScene::RigidSine& mo) {
+    const coupling::RigidMotion& mo) {
   std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> out;
   out.push_back({"force_x", [](const Vec2&) { return Vec2(1.0, 0.0); }});
   if (mo.rotation != 0.0)
@@ -408,8 +408,9 @@ bool parse_modes_option(const std::string& flag, const std::string& value, Modes
 
 int run_modes(const ModesRequest& r) {
   const Scene scene = load_scene(r.scene, r.overrides);
+  std::vector<coupling::RigidMotion> motion;
   std::vector<HydrostaticRates> hydrostatic;
-  const solid::ModesScene ms = modes_scene(scene, hydrostatic);
+  const solid::ModesScene ms = modes_scene(scene, motion, hydrostatic);
   solid::ModesOptions o;
   o.count = r.count;
   o.cell_size = r.cell_size;
@@ -452,8 +453,8 @@ int run_modes(const ModesRequest& r) {
   std::cout << "(each mode scaled so that its largest tip or surface displacement is 1 mm)\n";
   std::vector<RigidHarmonic> harmonic;
   for (std::size_t w = 0; w < ms.rigid.size(); ++w) {
-    const auto& mo = ms.rigid_sine[w];
-    if (mo.frequency <= 0.0 || r.surface_potential_zero) continue;
+    const coupling::RigidMotion& mo = motion[w];
+    if (mo.type != coupling::RigidMotion::Type::sine || r.surface_potential_zero) continue;
     const int k = static_cast<int>(hm.plates().size() + w);
     const double w2 = std::pow(2.0 * kPi * mo.frequency, 2);
     const auto motion = rigid_motion_field(mo);
@@ -500,21 +501,17 @@ int run_modes(const ModesRequest& r) {
       *forced = hm.forced(r.forced_end, r.forced_dt, r.sloshing_damping);
     }
     for (std::size_t w = 0; w < ms.rigid.size(); ++w) {
-      const auto& mo = ms.rigid_sine[w];
-      if (mo.frequency <= 0.0) continue;
+      const coupling::RigidMotion& mo = motion[w];
+      if (mo.type != coupling::RigidMotion::Type::sine) continue;
       std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> outputs;
       for (const auto& [name, field] : rigid_outputs(mo)) outputs.push_back({name + "_" + ms.rigid_names[w], field});
       solid::ReleaseResponse f =
           hm.rigid_sine_forced(static_cast<int>(hm.plates().size() + w), rigid_motion_field(mo), outputs,
                                mo.frequency, mo.phase, r.forced_end, r.forced_dt, r.sloshing_damping);
       // The still water's hydrostatic load on the moved wall, which the run's load holds.
-      coupling::RigidMotion timing;  // its time function s(t)
-      timing.type = coupling::RigidMotion::Type::sine;
-      timing.frequency = mo.frequency;
-      timing.phase = mo.phase;
       for (std::size_t o = 0; o < f.names.size(); ++o) {
         const double rate = f.names[o].rfind("moment_", 0) == 0 ? hydrostatic[w].moment : hydrostatic[w].force_x;
-        for (std::size_t i = 0; i < f.time.size(); ++i) f.value[o][i] += rate * timing.s(f.time[i]);
+        for (std::size_t i = 0; i < f.time.size(); ++i) f.value[o][i] += rate * mo.s(f.time[i]);
       }
       forced->time = f.time;
       forced->names.insert(forced->names.end(), f.names.begin(), f.names.end());

@@ -37,17 +37,6 @@ struct ModesScene {
   std::vector<std::pair<Vec2, Vec2>> water;       ///< water boxes (lo, hi), m; plates and walls are cut out
   std::vector<std::pair<Vec2, Vec2>> rigid;       ///< axis-aligned rigid walls (lo, hi), m, held fixed in the modes
   std::vector<std::string> rigid_names;
-  /// A rigid wall's prescribed motion, a translation A s(t) and a rotation
-  /// Theta s(t) about the pivot P, s = sin(2 pi f t + phi) - sin phi
-  /// (coupling::RigidMotion).
-  struct RigidSine {
-    Vec2 amplitude{0.0, 0.0};  ///< A, m
-    double rotation = 0.0;     ///< Theta, rad
-    Vec2 pivot{0.0, 0.0};      ///< P, m
-    double frequency = 0.0;    ///< f, Hz (0 if the wall does not move)
-    double phase = 0.0;        ///< phi, rad
-  };
-  std::vector<RigidSine> rigid_sine;  ///< one per rigid wall
   std::vector<std::pair<std::string, double>> gauges;  ///< level gauges (name, x in m)
 };
 
