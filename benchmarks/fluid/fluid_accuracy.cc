@@ -3,9 +3,12 @@
 //     (rho0 g H) and against the weight of the water (total mass g / L, the
 //     masses include the hydrostatic compression);
 //   - first sloshing frequency (mode 1, A = 3 mm, alpha = 1 as in the paper,
-//     3 s, four periods) against 1.425 Hz, measured as FluidModel::finish does
+//     3 s, four periods), measured as FluidModel::finish does
 //     for a run (/meta/measured_sloshing_frequency: mean crossings of
-//     water_level_left smoothed over 50 ms; the spectral peak beside it);
+//     water_level_left smoothed over 50 ms; the spectral peak and the damped
+//     sine fitted to the gauge, measured_sloshing_frequency_fit, beside it),
+//     the errors against Lamb's first mode, sqrt(g k tanh(k H)) / 2 pi with
+//     k = pi / L: 1.4253 Hz;
 // with the wall time of each run. Prints a table and writes it to
 // <out>/run.h5 (/timeseries/dx etc., one row per dx) for tools/plot_fluid_accuracy.py.
 //
@@ -102,9 +105,13 @@ int main(int argc, char** argv) {
   common.tank.height = 0.25;
   RunWriter writer(out, "fluid_accuracy: paper tank, hydrostatic and free sloshing against dx\n");
   std::printf("gradient correction: %s\n", correction == FluidParams::GradientCorrection::kernel ? "kernel" : "none");
-  std::printf("| dx (mm) | particles | floor pressure (Pa) | error | against the weight | wall s (0.6 s) | f1 (Hz) | error | f1 spectral peak (Hz) | wall s (%.1f s) |\n",
+  // Lamb's first sloshing mode of the tank (k = pi / L, depth 0.10 m).
+  const double g = std::abs(common.body_force.gravity.y()), k1 = M_PI / common.tank.length;
+  const double f_lamb = std::sqrt(g * k1 * std::tanh(k1 * 0.10)) / (2.0 * M_PI);
+  std::printf("Lamb's first mode: %.4f Hz\n", f_lamb);
+  std::printf("| dx (mm) | particles | floor pressure (Pa) | error | against the weight | wall s (0.6 s) | f1 crossings (Hz) | error | f1 spectral peak (Hz) | f1 fit (Hz) | error | damping ratio, fit | wall s (%.1f s) |\n",
               t_slosh);
-  std::printf("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  std::printf("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   for (double dx_mm : dxs) {
     FluidParams p;
     p.dx = dx_mm * 1e-3;
@@ -119,7 +126,7 @@ int main(int argc, char** argv) {
 
     const double weight = still.total_mass() * std::abs(common.body_force.gravity.y()) / common.tank.length;
 
-    double f = 0.0, f_dft = 0.0, wall_s = 0.0;
+    double f = 0.0, f_dft = 0.0, f_fit = 0.0, zeta_fit = 0.0, wall_s = 0.0;
     if (t_slosh > 0.0) {
       p.perturbation_mode = 1;
       p.perturbation_amplitude = 0.003;
@@ -130,12 +137,15 @@ int main(int argc, char** argv) {
       slosh.finish(meta, sl.time, {{"water_level_left", sl.left}});
       f = meta.get("measured_sloshing_frequency");
       f_dft = meta.get("measured_sloshing_frequency_dft");
+      f_fit = meta.get("measured_sloshing_frequency_fit");
+      zeta_fit = meta.get("sloshing_damping_ratio_fit");
     }
 
-    const double ep = 100.0 * (p_floor / 981.0 - 1.0), ef = 100.0 * (f / 1.425 - 1.0);
+    const double ep = 100.0 * (p_floor / 981.0 - 1.0), ef = 100.0 * (f / f_lamb - 1.0);
+    const double ef_fit = 100.0 * (f_fit / f_lamb - 1.0);
     const double ew = 100.0 * (p_floor / weight - 1.0);
-    std::printf("| %.1f | %zu | %.1f | %+.2f %% | %+.2f %% | %.1f | %.4f | %+.2f %% | %.4f | %.1f |\n", dx_mm,
-                still.n_particles(), p_floor, ep, ew, wall_h, f, ef, f_dft, wall_s);
+    std::printf("| %.1f | %zu | %.1f | %+.2f %% | %+.2f %% | %.1f | %.4f | %+.2f %% | %.4f | %.4f | %+.2f %% | %.4f | %.1f |\n",
+                dx_mm, still.n_particles(), p_floor, ep, ew, wall_h, f, ef, f_dft, f_fit, ef_fit, zeta_fit, wall_s);
     std::fflush(stdout);
     writer.begin_row(dx_mm * 1e-3);
     writer.put("dx", "m", dx_mm * 1e-3);
@@ -147,6 +157,9 @@ int main(int argc, char** argv) {
     writer.put("sloshing_frequency", "Hz", f);
     writer.put("sloshing_frequency_error", "%", ef);
     writer.put("sloshing_frequency_dft", "Hz", f_dft);
+    writer.put("sloshing_frequency_fit", "Hz", f_fit);
+    writer.put("sloshing_frequency_fit_error", "%", ef_fit);
+    writer.put("sloshing_damping_ratio_fit", "1", zeta_fit);
     writer.put("wall_seconds_sloshing", "s", wall_s);
     writer.put("sloshing_seconds", "s", t_slosh);
     writer.end_row();

@@ -10,6 +10,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import FormatStrFormatter  # noqa: E402
 
 
 def main():
@@ -17,15 +18,19 @@ def main():
     with h5py.File(src + "/run.h5", "r") as f:
         ts = f["timeseries"]
         dx = ts["dx"][:] * 1e3
-        ep = abs(ts["floor_pressure_error"][:])
-        ef = abs(ts["sloshing_frequency_error"][:])
+        # the floor against the water's weight, the frequency by the damped
+        # sine's fit (the crossings where an older table lacks them)
+        weight = "floor_pressure_error_against_weight" in ts
+        ep = abs(ts["floor_pressure_error_against_weight" if weight else "floor_pressure_error"][:])
+        fit = "sloshing_frequency_fit_error" in ts
+        ef = abs(ts["sloshing_frequency_fit_error" if fit else "sloshing_frequency_error"][:])
         wh = ts["wall_seconds_hydrostatic"][:]
         ws = ts["wall_seconds_sloshing"][:]
         # simulated seconds of each sloshing run (fluid_accuracy's default, 3 s, if not stored)
         t_slosh = ts["sloshing_seconds"][:] if "sloshing_seconds" in ts else 3.0
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    ax[0].loglog(dx, ep, "o-", label="hydrostatic floor pressure (981 Pa)")
-    ax[0].loglog(dx, ef, "s-", label="first sloshing frequency (1.425 Hz)")
+    ax[0].loglog(dx, ep, "o-", label="hydrostatic floor pressure" + (" (the weight)" if weight else " (981 Pa)"))
+    ax[0].loglog(dx, ef, "s-", label="first sloshing frequency" + (", fitted (Lamb)" if fit else ", crossings"))
     ax[0].set_xlabel("dx (mm)")
     ax[0].set_ylabel("|error| (%)")
     ax[0].grid(True, which="both", alpha=0.3)
@@ -38,6 +43,11 @@ def main():
     ax[1].set_ylabel("|error| (%)")
     ax[1].grid(True, which="both", alpha=0.3)
     ax[1].legend()
+    # plain numbers on the log axes (minor ticks labelled where a decade holds no major one)
+    for axis in (ax[0].xaxis, ax[0].yaxis, ax[1].yaxis):
+        axis.set_major_formatter(FormatStrFormatter("%g"))
+        axis.set_minor_formatter(FormatStrFormatter("%g"))
+    ax[1].xaxis.set_major_formatter(FormatStrFormatter("%g"))
     fig.suptitle("seiche fluid_sph: paper tank, error against dx and cost")
     fig.tight_layout()
     fig.savefig(png, dpi=110)

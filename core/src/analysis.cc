@@ -1,9 +1,12 @@
 // Signal measurements: see analysis.h.
 #include "seiche/core/analysis.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <string>
 
 #include "seiche/core/errors.h"
@@ -270,6 +273,113 @@ std::optional<double> dominant_frequency_dft(const std::vector<double>& t, const
   const double denom = lm - 2.0 * l0 + lp;
   const double shift = denom != 0.0 ? 0.5 * (lm - lp) / denom : 0.0;
   return df * (static_cast<double>(best) + std::clamp(shift, -0.5, 0.5));
+}
+
+namespace {
+
+// The damped-sine model's residual at (omega, sigma), its four linear
+// coefficients solved for by least squares (column-pivoted QR).
+struct DampedSineResidual {
+  const std::vector<double>& t;
+  const std::vector<double>& y;
+  Eigen::VectorXd r;
+  Eigen::Vector4d coeff = Eigen::Vector4d::Zero();
+
+  double operator()(double omega, double sigma) {
+    const Eigen::Index n = static_cast<Eigen::Index>(t.size());
+    const double t0 = t.front(), span = t.back() - t.front();
+    Eigen::MatrixXd a(n, 4);
+    Eigen::VectorXd b(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double tau = t[static_cast<std::size_t>(i)] - t0, e = std::exp(-sigma * tau);
+      a(i, 0) = 1.0;
+      a(i, 1) = tau / span - 0.5;
+      a(i, 2) = e * std::cos(omega * tau);
+      a(i, 3) = e * std::sin(omega * tau);
+      b(i) = y[static_cast<std::size_t>(i)];
+    }
+    coeff = a.colPivHouseholderQr().solve(b);
+    r = b - a * coeff;
+    const double ss = r.squaredNorm();
+    return std::isfinite(ss) ? ss : std::numeric_limits<double>::infinity();
+  }
+};
+
+}  // namespace
+
+std::optional<DampedSine> fit_damped_sine(const std::vector<double>& t, const std::vector<double>& y,
+                                          double f_guess) {
+  check_samples(t, y, "fit_damped_sine");
+  const std::size_t n = t.size();
+  if (n < 8 || !(f_guess > 0.0) || !(t.back() > t.front())) return std::nullopt;
+  DampedSineResidual model{t, y, {}};
+  Eigen::Vector2d p(2.0 * pi * f_guess, 0.0);  // (omega, sigma)
+  double ss = model(p(0), p(1));
+  double lambda = 1e-3;
+  int accepted = 0;
+  bool converged = false;
+  for (int it = 0; it < 200 && std::isfinite(ss) && !converged; ++it) {
+    const Eigen::VectorXd r0 = model.r;
+    // Forward differences of the residual in omega and sigma, on omega's scale.
+    const double h = 1e-7 * std::max(1.0, std::abs(p(0)));
+    Eigen::MatrixXd jac(static_cast<Eigen::Index>(n), 2);
+    model(p(0) + h, p(1));
+    jac.col(0) = (model.r - r0) / h;
+    model(p(0), p(1) + h);
+    jac.col(1) = (model.r - r0) / h;
+    const Eigen::Matrix2d jtj = jac.transpose() * jac;
+    const Eigen::Vector2d g = jac.transpose() * r0;
+    // At the minimum the residual is orthogonal to the Jacobian's columns
+    // (More's test: the cosine of the angle between them).
+    const double rn = r0.norm();
+    double cosine = 0.0;
+    for (int k = 0; k < 2; ++k)
+      if (jtj(k, k) > 0.0 && rn > 0.0) cosine = std::max(cosine, std::abs(g(k)) / (std::sqrt(jtj(k, k)) * rn));
+    if (rn == 0.0 || cosine <= 1e-6) {
+      converged = true;
+      break;
+    }
+    bool stepped = false;
+    for (int tries = 0; tries < 30 && !stepped; ++tries) {
+      Eigen::Matrix2d m = jtj;
+      m.diagonal() *= 1.0 + lambda;
+      const Eigen::Vector2d d = -m.ldlt().solve(g);
+      const double trial = d.allFinite() ? model(p(0) + d(0), p(1) + d(1)) : std::numeric_limits<double>::infinity();
+      if (trial <= ss) {
+        p += d;
+        const double drop = ss - trial;
+        ss = trial;
+        lambda = std::max(lambda * 0.3, 1e-12);
+        stepped = true;
+        ++accepted;
+        // A step that no longer moves the parameters or the sum.
+        converged = lambda < 1.0 && (d.norm() <= 1e-12 * std::abs(p(0)) || drop <= 1e-15 * ss);
+      } else {
+        lambda *= 10.0;
+      }
+    }
+    // No descent left: at the minimum to round-off if the residual is nearly
+    // orthogonal to the Jacobian (its finite differences limit the test).
+    if (!stepped) {
+      converged = accepted > 0 && cosine <= 1e-4;
+      break;
+    }
+  }
+  ss = model(p(0), p(1));  // the coefficients at the solution
+  // omega and -omega are the same model (b changes sign).
+  const double omega = std::abs(p(0)), sigma = p(1);
+  double mean = 0.0, var = 0.0;
+  for (double v : y) mean += v;
+  mean /= static_cast<double>(n);
+  for (double v : y) var += (v - mean) * (v - mean);
+  const double rel = var > 0.0 ? std::sqrt(ss / var) : 0.0;
+  if (!converged || !std::isfinite(ss) || !(omega > 0.0) || !(rel < 0.5)) return std::nullopt;
+  DampedSine out;
+  out.frequency = omega / (2.0 * pi);
+  out.damping_ratio = sigma / std::hypot(omega, sigma);
+  out.amplitude = std::hypot(model.coeff(2), model.coeff(3));
+  out.relative_residual = rel;
+  return out;
 }
 
 double mean_over_window(const std::vector<double>& t, const std::vector<double>& y, double t0, double t1) {

@@ -346,6 +346,17 @@ void FluidModel::finish(MetaSink& meta, const std::vector<double>& time,
     meta.put("measured_sloshing_frequency", *f, "Hz");
     if (auto fd = analysis::dominant_frequency_dft(tw, s.second, 0.3, 5.0))
       meta.put("measured_sloshing_frequency_dft", *fd, "Hz");
+    // A damped sine with a drifting mean fitted to the raw gauge, from the
+    // crossings' frequency: not biased, as the crossings about the record's
+    // mean are, by the decay over its incomplete last cycle or the mean's
+    // drift (docs/fluid.md, "Speed against error").
+    if (auto fit = analysis::fit_damped_sine(tw, s.second, *f)) {
+      meta.put("measured_sloshing_frequency_fit", fit->frequency, "Hz");
+      meta.put("sloshing_damping_ratio_fit", fit->damping_ratio, "1");
+    } else {
+      for (const char* key : {"measured_sloshing_frequency_fit", "sloshing_damping_ratio_fit"})
+        meta.put_text(key, "not measured: the damped sine's fit did not converge or left half of the signal");
+    }
     analysis::PeakOptions opt;
     opt.min_prominence = 0.25 * params_.dx;  // ignore particle-noise ripples
     opt.min_separation = 0.5 / 1.5;          // at most one peak per half of a first-mode period

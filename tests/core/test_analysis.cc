@@ -196,6 +196,52 @@ TEST(Frequency, DftPeakWithRefinement) {
   EXPECT_FALSE(dominant_frequency_dft(tiny.t, tiny.y).has_value());
 }
 
+// A sloshing-like record (the paper tank's first mode, 1.4253 Hz, decaying at
+// 3 % of critical about a 10 cm level that drifts 0.1 mm over the record), 3 s
+// at 2.5 ms: 4.3 cycles, so the last one is incomplete.
+Signal sloshing_record(double noise) {
+  const double f = 1.4253, zeta = 0.03, wd = 2.0 * pi * f, sigma = zeta * wd / std::sqrt(1.0 - zeta * zeta);
+  // Uniform noise in [-noise, noise] from mt19937's raw output, which the
+  // standard fixes (a distribution's numbers differ between libraries).
+  std::mt19937 rng(7);
+  const auto u = [&] { return noise * (2.0 * static_cast<double>(rng()) / 4294967295.0 - 1.0); };
+  Signal s;
+  for (int i = 0; i <= 1200; ++i) {
+    const double t = 0.1 + 2.5e-3 * i;
+    s.t.push_back(t);
+    s.y.push_back(0.1 + 1e-4 * (t - 0.1) / 3.0 + 3e-3 * std::exp(-sigma * (t - 0.1)) * std::cos(wd * t + 0.4) + u());
+  }
+  return s;
+}
+
+TEST(Frequency, DampedSineFitRecoversTheMode) {
+  const Signal s = sloshing_record(0.0);
+  const auto fit = fit_damped_sine(s.t, s.y, 1.40);  // a guess 1.8 % off
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_NEAR(fit->frequency, 1.4253, 1e-7);
+  EXPECT_NEAR(fit->damping_ratio, 0.03, 1e-7);
+  EXPECT_NEAR(fit->amplitude, 3e-3, 1e-9);
+  EXPECT_LT(fit->relative_residual, 1e-6);
+  // The mean crossings about the record's mean are 0.33 % off on this
+  // noise-free record (the drift and the decaying last cycle).
+  const auto fc = dominant_frequency_crossings(s.t, s.y, mean_over_window(s.t, s.y, s.t.front(), s.t.back()));
+  ASSERT_TRUE(fc.has_value());
+  EXPECT_GT(std::abs(*fc / 1.4253 - 1.0), 2e-3);
+  // With sample noise of 3 % of the amplitude the fit stays within 0.05 %
+  // (its standard error here is about 0.015 %).
+  const Signal n = sloshing_record(1e-4);
+  const auto fn = fit_damped_sine(n.t, n.y, 1.40);
+  ASSERT_TRUE(fn.has_value());
+  EXPECT_NEAR(fn->frequency, 1.4253, 5e-4 * 1.4253);
+  EXPECT_NEAR(fn->damping_ratio, 0.03, 3e-3);
+  // Noise alone is no mode: the level with the same noise and no oscillation.
+  Signal flat = sloshing_record(1e-4);
+  for (std::size_t i = 0; i < flat.y.size(); ++i) flat.y[i] -= s.y[i] - 0.1;
+  EXPECT_FALSE(fit_damped_sine(flat.t, flat.y, 1.40).has_value());
+  const Signal tiny = {{0, 1, 2, 3, 4}, {0, 1, 0, -1, 0}};
+  EXPECT_FALSE(fit_damped_sine(tiny.t, tiny.y, 0.25).has_value());
+}
+
 TEST(Mean, OverWindowIsExactForPiecewiseLinear) {
   const std::vector<double> t = {0.0, 1.0, 2.0, 4.0};
   const std::vector<double> y = {0.0, 2.0, 2.0, -2.0};

@@ -174,6 +174,7 @@ namespace {
 struct SloshResult {
   double frequency = 0.0;
   double frequency_dft = 0.0;
+  double frequency_fit = 0.0;  // the damped sine fitted to the gauge
   double damping_ratio = 0.0;
   double peak_ratio = 0.0;
 };
@@ -194,6 +195,8 @@ SloshResult free_sloshing(const FluidParams& base, double t_end) {
   r.frequency_dft = meta.values.count("measured_sloshing_frequency_dft")
                               ? meta.values["measured_sloshing_frequency_dft"]
                               : 0.0;
+  r.frequency_fit =
+      meta.values.count("measured_sloshing_frequency_fit") ? meta.values["measured_sloshing_frequency_fit"] : 0.0;
   r.damping_ratio = meta.values.count("sloshing_damping_ratio") ? meta.values["sloshing_damping_ratio"] : -1.0;
   r.peak_ratio = meta.values.count("sloshing_peak_ratio_per_cycle") ? meta.values["sloshing_peak_ratio_per_cycle"] : 0.0;
   return r;
@@ -203,11 +206,16 @@ SloshResult free_sloshing(const FluidParams& base, double t_end) {
 
 TEST(FluidValidation, FreeSloshingPaperSettings) {
   const SloshResult r = free_sloshing(ftest::paper_tank(0.003), 3.0);
-  std::printf("free sloshing, alpha = 1 (paper), dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%; DFT %.4f), zeta = %.4f, peak ratio/cycle %.3f\n",
-              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.frequency_dft, r.damping_ratio, r.peak_ratio);
+  std::printf("free sloshing, alpha = 1 (paper), dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%; DFT %.4f; fit %.4f), zeta = %.4f, peak ratio/cycle %.3f\n",
+              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.frequency_dft, r.frequency_fit, r.damping_ratio, r.peak_ratio);
   RecordProperty("frequency_hz", std::to_string(r.frequency));
   RecordProperty("peak_ratio_per_cycle", std::to_string(r.peak_ratio));
   EXPECT_NEAR(r.frequency, 1.425, 0.02 * 1.425);
+  // The fitted damped sine says +2.3 % (the crossings about the record's
+  // mean, +1.2 %, are biased by the decay of zeta = 0.07 over 4 cycles):
+  // the uncorrected pressure gradient's lattice error (docs/fluid.md, "Speed
+  // against error"); held to 3 %.
+  EXPECT_NEAR(r.frequency_fit, 1.425, 0.03 * 1.425);
 }
 
 // fluid.gradient_correction: kernel (docs/fluid.md, "Why the gradient
@@ -230,9 +238,11 @@ TEST(FluidValidation, KernelCorrectionCarriesTheWeightAndSloshesAtTheLinearFrequ
     EXPECT_NEAR(p_floor, weight, 0.003 * weight);
   }
   const SloshResult r = free_sloshing(p, 3.0);
-  std::printf("kernel correction, alpha = 1, dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%; DFT %.4f), zeta = %.4f\n",
-              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.frequency_dft, r.damping_ratio);
+  std::printf("kernel correction, alpha = 1, dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%; DFT %.4f; fit %.4f, %+.2f %%), zeta = %.4f\n",
+              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.frequency_dft, r.frequency_fit,
+              100.0 * (r.frequency_fit / 1.425 - 1.0), r.damping_ratio);
   EXPECT_NEAR(r.frequency, 1.425, 0.005 * 1.425);
+  EXPECT_NEAR(r.frequency_fit, 1.425, 0.005 * 1.425);
 }
 
 TEST(FluidValidation, FreeSloshingLowDissipation) {
@@ -244,8 +254,8 @@ TEST(FluidValidation, FreeSloshingLowDissipation) {
   p.viscosity.beta = 0.0;
   p.delta = 0.1;
   const SloshResult r = free_sloshing(p, 3.0);
-  std::printf("free sloshing, alpha = 0.02, delta = 0.1, dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%; DFT %.4f), zeta = %.4f, peak ratio/cycle %.3f\n",
-              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.frequency_dft, r.damping_ratio, r.peak_ratio);
+  std::printf("free sloshing, alpha = 0.02, delta = 0.1, dx = 3 mm: f = %.4f Hz (1.425, %+.2f %%; DFT %.4f; fit %.4f), zeta = %.4f, peak ratio/cycle %.3f\n",
+              r.frequency, 100.0 * (r.frequency / 1.425 - 1.0), r.frequency_dft, r.frequency_fit, r.damping_ratio, r.peak_ratio);
   // Measured: +1.7 % at dx = 3 mm (both the crossings and the spectral peak),
   // against +1.2 % with alpha = 1; held to 3 %, as the scatter of the
   // crossings with the time step reaches +1.8 % (docs/fluid.md).

@@ -93,6 +93,27 @@ std::optional<double> dominant_frequency_dft(const std::vector<double>& t, const
                                              double f_min = 0.0,
                                              double f_max = std::numeric_limits<double>::infinity());
 
+/// A damped sine fitted to a free-decay record (fit_damped_sine).
+struct DampedSine {
+  double frequency = 0.0;          ///< the damped frequency omega / 2 pi (Hz), what the record oscillates at
+  double damping_ratio = 0.0;      ///< sigma / sqrt(omega^2 + sigma^2) (1); negative for a growing record
+  double amplitude = 0.0;          ///< sqrt(a^2 + b^2), the oscillation's amplitude at t0 (units of y)
+  double relative_residual = 0.0;  ///< RMS of the residual over the RMS of y about its mean (1)
+};
+
+/// Least squares of y(t) = c0 + c1 (t - t0) + exp(-sigma (t - t0)) (a cos
+/// omega (t - t0) + b sin omega (t - t0)) over all samples, t0 the first: a
+/// mode decaying about a mean level that may drift. For each (omega, sigma)
+/// the four linear coefficients are solved for (variable projection);
+/// (omega, sigma) are found by Levenberg-Marquardt from omega = 2 pi
+/// f_guess, sigma = 0. Unlike crossings about the record's mean it is not
+/// biased by the decay over an incomplete last cycle or by the drift. The
+/// undamped frequency is frequency / sqrt(1 - damping_ratio^2). nullopt if
+/// there are fewer than 8 samples, the iteration does not converge, or the
+/// fit leaves half of the signal's RMS or more.
+std::optional<DampedSine> fit_damped_sine(const std::vector<double>& t, const std::vector<double>& y,
+                                          double f_guess);
+
 /// Time average of the piecewise-linear signal over [t0, t1] (exact
 /// trapezoids, end points interpolated). The window must lie inside the data
 /// and t1 > t0.
