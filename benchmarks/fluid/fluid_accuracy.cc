@@ -4,10 +4,10 @@
 //     masses include the hydrostatic compression);
 //   - first sloshing frequency (mode 1, A = 3 mm, alpha = 1 as in the paper,
 //     3 s, four periods), measured as FluidModel::finish does
-//     for a run (/meta/measured_sloshing_frequency: mean crossings of
-//     water_level_left smoothed over 50 ms; the spectral peak and the damped
-//     sine fitted to the gauge, measured_sloshing_frequency_fit, beside it),
-//     the errors against Lamb's first mode, sqrt(g k tanh(k H)) / 2 pi with
+//     for a run (/meta/measured_sloshing_frequency: a damped sine fitted to
+//     water_level_left; beside it the mean crossings of the gauge smoothed
+//     over 50 ms and the spectral peak), the errors against Lamb's first
+//     mode, sqrt(g k tanh(k H)) / 2 pi with
 //     k = pi / L: 1.4253 Hz;
 // with the wall time of each run. Prints a table and writes it to
 // <out>/run.h5 (/timeseries/dx etc., one row per dx) for tools/plot_fluid_accuracy.py.
@@ -135,10 +135,10 @@ int main(int argc, char** argv) {
       wall_s = run(slosh, t_slosh, 0.0025, sl);
       Meta meta;
       slosh.finish(meta, sl.time, {{"water_level_left", sl.left}});
-      f = meta.get("measured_sloshing_frequency");
+      f = meta.get("measured_sloshing_frequency_crossings");
       f_dft = meta.get("measured_sloshing_frequency_dft");
-      f_fit = meta.get("measured_sloshing_frequency_fit");
-      zeta_fit = meta.get("sloshing_damping_ratio_fit");
+      f_fit = meta.get("measured_sloshing_frequency");
+      zeta_fit = meta.get("sloshing_damping_ratio");
     }
 
     const double ep = 100.0 * (p_floor / 981.0 - 1.0), ef = 100.0 * (f / f_lamb - 1.0);

@@ -328,14 +328,18 @@ void FluidModel::finish(MetaSink& meta, const std::vector<double>& time,
     const std::vector<double> tw(time.begin() + static_cast<long>(i0), time.end());
     const std::pair<std::string, std::vector<double>> s{
         full.first, std::vector<double>(full.second.begin() + static_cast<long>(i0), full.second.end())};
-    // About the record's mean level: the measured first sloshing frequency
-    // and the damping of the wall-gauge oscillation.
+    // The first sloshing frequency and its damping: a damped sine with a
+    // drifting mean fitted to the raw gauge (measured_sloshing_frequency,
+    // sloshing_damping_ratio), started from the mean crossings of the gauge
+    // smoothed by a centred 50 ms moving average (a symmetric filter:
+    // crossing times are not shifted; particle noise on a weakly damped
+    // gauge would otherwise add spurious crossings). Beside it, the
+    // crossings about the record's mean, the spectral peak and the log
+    // decrement of the peaks: the first and last are biased by the decay over
+    // the record's incomplete last cycle and by the mean's drift, the
+    // spectral peak on a few strongly damped cycles (+2 % on 4 cycles with
+    // zeta = 0.08); docs/fluid.md, "Speed against error".
     const double level = analysis::mean_over_window(tw, s.second, tw.front(), tw.back());
-    // Mean crossings of the gauge smoothed by a centred 50 ms moving average
-    // (a symmetric filter: crossing times are not shifted; particle noise on a
-    // weakly damped gauge would otherwise add spurious crossings). The
-    // spectral peak is reported beside it; on a few strongly damped cycles it
-    // is biased (+2 % on 4 cycles with zeta = 0.08).
     const std::vector<double> smooth = moving_average(tw, s.second, 0.05);
     const auto f = analysis::dominant_frequency_crossings(tw, smooth, level);
     if (!f || (tw.back() - tw.front()) * *f < 2.0) {
@@ -343,28 +347,23 @@ void FluidModel::finish(MetaSink& meta, const std::vector<double>& time,
                      : "fewer than two cycles in the record");
       continue;
     }
-    meta.put("measured_sloshing_frequency", *f, "Hz");
+    if (auto fit = analysis::fit_damped_sine(tw, s.second, *f)) {
+      meta.put("measured_sloshing_frequency", fit->frequency, "Hz");
+      meta.put("sloshing_damping_ratio", fit->damping_ratio, "1");
+    } else {
+      why_not("the damped sine's fit did not converge or left half of the signal");
+    }
+    meta.put("measured_sloshing_frequency_crossings", *f, "Hz");
     if (auto fd = analysis::dominant_frequency_dft(tw, s.second, 0.3, 5.0))
       meta.put("measured_sloshing_frequency_dft", *fd, "Hz");
-    // A damped sine with a drifting mean fitted to the raw gauge, from the
-    // crossings' frequency: not biased, as the crossings about the record's
-    // mean are, by the decay over its incomplete last cycle or the mean's
-    // drift (docs/fluid.md, "Speed against error").
-    if (auto fit = analysis::fit_damped_sine(tw, s.second, *f)) {
-      meta.put("measured_sloshing_frequency_fit", fit->frequency, "Hz");
-      meta.put("sloshing_damping_ratio_fit", fit->damping_ratio, "1");
-    } else {
-      for (const char* key : {"measured_sloshing_frequency_fit", "sloshing_damping_ratio_fit"})
-        meta.put_text(key, "not measured: the damped sine's fit did not converge or left half of the signal");
-    }
     analysis::PeakOptions opt;
     opt.min_prominence = 0.25 * params_.dx;  // ignore particle-noise ripples
     opt.min_separation = 0.5 / 1.5;          // at most one peak per half of a first-mode period
     if (auto z = analysis::damping_ratio_log_decrement(tw, s.second, level, opt)) {
-      meta.put("sloshing_damping_ratio", *z, "1");
+      meta.put("sloshing_damping_ratio_peaks", *z, "1");
       meta.put("sloshing_peak_ratio_per_cycle", std::exp(-2.0 * M_PI * *z / std::sqrt(1.0 - *z * *z)), "1");
     } else {
-      meta.put_text("sloshing_damping_ratio", "not measured: too few peaks of free motion for a log decrement");
+      meta.put_text("sloshing_damping_ratio_peaks", "not measured: too few peaks of free motion for a log decrement");
     }
   }
 }

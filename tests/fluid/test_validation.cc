@@ -172,10 +172,10 @@ TEST(FluidValidation, DamBreakLowDissipationRunsThroughWithoutSurfaceTension) {
 namespace {
 
 struct SloshResult {
-  double frequency = 0.0;
-  double frequency_dft = 0.0;
-  double frequency_fit = 0.0;  // the damped sine fitted to the gauge
-  double damping_ratio = 0.0;
+  double frequency = 0.0;      // the mean crossings
+  double frequency_dft = 0.0;  // the spectral peak
+  double frequency_fit = 0.0;  // the damped sine fitted to the gauge (measured_sloshing_frequency)
+  double damping_ratio = 0.0;  // the peaks' log decrement
   double peak_ratio = 0.0;
 };
 
@@ -191,13 +191,13 @@ SloshResult free_sloshing(const FluidParams& base, double t_end) {
   ftest::MetaRecorder meta;
   m.finish(meta, rec.time, rec.as_list());
   SloshResult r;
-  r.frequency = meta.values.count("measured_sloshing_frequency") ? meta.values["measured_sloshing_frequency"] : 0.0;
-  r.frequency_dft = meta.values.count("measured_sloshing_frequency_dft")
-                              ? meta.values["measured_sloshing_frequency_dft"]
-                              : 0.0;
-  r.frequency_fit =
-      meta.values.count("measured_sloshing_frequency_fit") ? meta.values["measured_sloshing_frequency_fit"] : 0.0;
-  r.damping_ratio = meta.values.count("sloshing_damping_ratio") ? meta.values["sloshing_damping_ratio"] : -1.0;
+  const auto value = [&](const char* key, double otherwise) {
+    return meta.values.count(key) ? meta.values[key] : otherwise;
+  };
+  r.frequency = value("measured_sloshing_frequency_crossings", 0.0);
+  r.frequency_dft = value("measured_sloshing_frequency_dft", 0.0);
+  r.frequency_fit = value("measured_sloshing_frequency", 0.0);
+  r.damping_ratio = value("sloshing_damping_ratio_peaks", -1.0);
   r.peak_ratio = meta.values.count("sloshing_peak_ratio_per_cycle") ? meta.values["sloshing_peak_ratio_per_cycle"] : 0.0;
   return r;
 }
