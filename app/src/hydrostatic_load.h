@@ -1,7 +1,6 @@
 // The still water's hydrostatic load on a rigid wall as the wall moves.
 #pragma once
 
-#include <functional>
 #include <vector>
 
 #include "seiche/core/scene.h"

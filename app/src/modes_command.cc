@@ -47,9 +47,9 @@ int parse_int(const std::string& flag, const std::string& text, int lo, int hi) 
 }
 
 // The water, plates and rigid walls of a validated scene; per rigid wall,
-// `motion` gets its prescribed motion and `hydrostatic` its hydrostatic load
+// `motions` gets its prescribed motion and `hydrostatic` its hydrostatic load
 // rates (zero for a fixed wall).
-solid::ModesScene modes_scene(const Scene& s, std::vector<coupling::RigidMotion>& motion,
+solid::ModesScene modes_scene(const Scene& s, std::vector<coupling::RigidMotion>& motions,
                               std::vector<HydrostaticRates>& hydrostatic) {
   solid::ModesScene m;
   m.common = s.common;
@@ -92,7 +92,7 @@ solid::ModesScene modes_scene(const Scene& s, std::vector<coupling::RigidMotion>
       m.rigid.emplace_back(lo, hi);
       m.rigid_names.push_back(cp.rigid_walls[i].name);
       const auto& mo = cp.rigid_walls[i].motion;
-      motion.push_back(mo);
+      motions.push_back(mo);
       // The still level over the wall: the highest water box across its
       // middle (none: no water over it, no hydrostatic load).
       double level = 0.0;
@@ -408,9 +408,9 @@ bool parse_modes_option(const std::string& flag, const std::string& value, Modes
 
 int run_modes(const ModesRequest& r) {
   const Scene scene = load_scene(r.scene, r.overrides);
-  std::vector<coupling::RigidMotion> motion;
+  std::vector<coupling::RigidMotion> motions;
   std::vector<HydrostaticRates> hydrostatic;
-  const solid::ModesScene ms = modes_scene(scene, motion, hydrostatic);
+  const solid::ModesScene ms = modes_scene(scene, motions, hydrostatic);
   solid::ModesOptions o;
   o.count = r.count;
   o.cell_size = r.cell_size;
@@ -453,7 +453,7 @@ int run_modes(const ModesRequest& r) {
   std::cout << "(each mode scaled so that its largest tip or surface displacement is 1 mm)\n";
   std::vector<RigidHarmonic> harmonic;
   for (std::size_t w = 0; w < ms.rigid.size(); ++w) {
-    const coupling::RigidMotion& mo = motion[w];
+    const coupling::RigidMotion& mo = motions[w];
     if (mo.type != coupling::RigidMotion::Type::sine || r.surface_potential_zero) continue;
     const int k = static_cast<int>(hm.plates().size() + w);
     const double w2 = std::pow(2.0 * kPi * mo.frequency, 2);
@@ -501,7 +501,7 @@ int run_modes(const ModesRequest& r) {
       *forced = hm.forced(r.forced_end, r.forced_dt, r.sloshing_damping);
     }
     for (std::size_t w = 0; w < ms.rigid.size(); ++w) {
-      const coupling::RigidMotion& mo = motion[w];
+      const coupling::RigidMotion& mo = motions[w];
       if (mo.type != coupling::RigidMotion::Type::sine) continue;
       std::vector<std::pair<std::string, solid::HydroelasticModes::RigidField>> outputs;
       for (const auto& [name, field] : rigid_outputs(mo)) outputs.push_back({name + "_" + ms.rigid_names[w], field});

@@ -105,9 +105,10 @@ int main(int argc, char** argv) {
   common.tank.height = 0.25;
   RunWriter writer(out, "fluid_accuracy: paper tank, hydrostatic and free sloshing against dx\n");
   std::printf("gradient correction: %s\n", correction == FluidParams::GradientCorrection::kernel ? "kernel" : "none");
-  // Lamb's first sloshing mode of the tank (k = pi / L, depth 0.10 m).
+  // Lamb's first sloshing mode of the tank (k = pi / L).
+  const double depth = 0.10;  // the still water, m
   const double g = std::abs(common.body_force.gravity.y()), k1 = M_PI / common.tank.length;
-  const double f_lamb = std::sqrt(g * k1 * std::tanh(k1 * 0.10)) / (2.0 * M_PI);
+  const double f_lamb = std::sqrt(g * k1 * std::tanh(k1 * depth)) / (2.0 * M_PI);
   std::printf("Lamb's first mode: %.4f Hz\n", f_lamb);
   std::printf("| dx (mm) | particles | floor pressure (Pa) | error | against the weight | wall s (0.6 s) | f1 crossings (Hz) | error | f1 spectral peak (Hz) | f1 fit (Hz) | error | damping ratio, fit | wall s (%.1f s) |\n",
               t_slosh);
@@ -115,7 +116,7 @@ int main(int argc, char** argv) {
   for (double dx_mm : dxs) {
     FluidParams p;
     p.dx = dx_mm * 1e-3;
-    p.water = {{Vec2(0.0, 0.0), Vec2(0.30, 0.10)}};
+    p.water = {{Vec2(0.0, 0.0), Vec2(common.tank.length, depth)}};
     p.probes = {{"floor", Vec2(0.075, 0.0)}};
     p.threads = threads;
     p.gradient_correction = correction;

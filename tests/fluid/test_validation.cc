@@ -198,7 +198,7 @@ SloshResult free_sloshing(const FluidParams& base, double t_end) {
   r.frequency_dft = value("measured_sloshing_frequency_dft", 0.0);
   r.frequency_fit = value("measured_sloshing_frequency", 0.0);
   r.damping_ratio = value("sloshing_damping_ratio_peaks", -1.0);
-  r.peak_ratio = meta.values.count("sloshing_peak_ratio_per_cycle") ? meta.values["sloshing_peak_ratio_per_cycle"] : 0.0;
+  r.peak_ratio = value("sloshing_peak_ratio_per_cycle", 0.0);
   return r;
 }
 
